@@ -1,0 +1,24 @@
+# Hot-starting ILC with supervised learning on data from similar assets
+# (Willems et al., CCTA 2022), reproduced in simulation. See README.md.
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/solvers.smk"
+include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        final_outputs(),
+    default_target: True

@@ -1,0 +1,110 @@
+# The paper's study (Willems et al., CCTA 2022) in simulation: 3 machines x 24 tasks.
+# Validated against workflow/schemas/config.schema.yaml before any job runs.
+# Units are SI (m, kg, s, rad, N, N m). Every value below is an assumption of this study,
+# documented in the README ("Assumptions"); none is tuned toward the paper's results.
+
+seed: 2022            # root of every random choice (per-pair noise streams, later the split)
+N: 150                # samples per task (paper Sec. III-D)
+dt: 0.001             # sample time [s]
+
+# The task shown in the paper's Fig. 6 and 8 (x_min = 0.0745, k_left = k_right = 48) and the
+# system it is shown on. Must be one of `tasks` and one of `systems`.
+example_task: {x_min: 0.0745, k_left: 48, k_right: 48}
+example_system: 1
+
+# Tasks in the spirit of the paper's Fig. 5, numbered 01..24 in this order.
+tasks:
+  - {x_min: 0.070, k_left: 40, k_right: 40}   # 01
+  - {x_min: 0.070, k_left: 44, k_right: 44}   # 02
+  - {x_min: 0.070, k_left: 48, k_right: 48}   # 03
+  - {x_min: 0.070, k_left: 52, k_right: 52}   # 04
+  - {x_min: 0.070, k_left: 40, k_right: 48}   # 05
+  - {x_min: 0.070, k_left: 48, k_right: 40}   # 06
+  - {x_min: 0.070, k_left: 44, k_right: 52}   # 07
+  - {x_min: 0.070, k_left: 52, k_right: 44}   # 08
+  - {x_min: 0.0745, k_left: 40, k_right: 40}  # 09
+  - {x_min: 0.0745, k_left: 44, k_right: 44}  # 10
+  - {x_min: 0.0745, k_left: 48, k_right: 48}  # 11 (the example task)
+  - {x_min: 0.0745, k_left: 52, k_right: 52}  # 12
+  - {x_min: 0.0745, k_left: 40, k_right: 48}  # 13
+  - {x_min: 0.0745, k_left: 48, k_right: 40}  # 14
+  - {x_min: 0.0745, k_left: 44, k_right: 52}  # 15
+  - {x_min: 0.0745, k_left: 52, k_right: 44}  # 16
+  - {x_min: 0.080, k_left: 40, k_right: 40}   # 17
+  - {x_min: 0.080, k_left: 44, k_right: 44}   # 18
+  - {x_min: 0.080, k_left: 48, k_right: 48}   # 19
+  - {x_min: 0.080, k_left: 52, k_right: 52}   # 20
+  - {x_min: 0.080, k_left: 40, k_right: 48}   # 21
+  - {x_min: 0.080, k_left: 48, k_right: 40}   # 22
+  - {x_min: 0.080, k_left: 44, k_right: 52}   # 23
+  - {x_min: 0.080, k_left: 52, k_right: 44}   # 24
+
+# The approximate model P-hat used by the ILC (Appendix): crank and rod lengths from Sec. III-C,
+# masses and inertias of a lab-scale rig driven by a 3 kW servo. k_t = 1 and no Coulomb friction:
+# P-hat knows neither the drive's torque-constant error nor friction.
+model:
+  l1: 0.05      # crank length (paper)
+  l2: 0.3       # rod length (paper)
+  m1: 0.4       # crank mass, centre of mass at l1 / 2
+  J1: 1.0e-4    # crank inertia about its centre (~ m1 l1^2 / 12 with hub)
+  m2: 0.6       # rod mass
+  J2: 4.5e-3    # rod inertia about its centre (= m2 l2^2 / 12)
+  m3: 1.0       # slider mass
+  Jm: 6.0e-4    # rotor inertia of a 3 kW servo (catalogue range 3e-4 .. 8e-4)
+  b_m: 0.01     # motor viscous damping [N m s/rad]
+  b_s: 5.0      # slider viscous damping [N s/m]
+  g: 9.81
+  k_t: 1.0
+  tau_c: 0.0
+  f_c: 0.0
+  eps_omega: 0.05
+  eps_v: 0.005
+
+# The two-step ILC (Sec. II-A) and its cost and convergence rule (Sec. III-B).
+ilc:
+  iterations: 10        # experiments per run; iteration 1 is the initialization (paper: 10)
+  gamma: 1.0e+3          # weight of sum(nu) in J (Eq. 7; not given in the paper)
+  sigma_theta: 1.0e-3   # correction step: angle residual scale [rad]
+  sigma_alpha: 0.3      # correction step: pull toward the previous alpha [N m]
+  sigma_dalpha: 0.3     # correction step: change of alpha between samples [N m]
+  cost_tolerance: 0.05  # J within 5% of its final value ...
+  nu_tolerance: 0.02    # ... and every nu entry below 2e-2 (paper)
+  model_substeps: 1     # RK4 steps per sample in P-hat
+  ipopt_max_iter: 3000
+  ipopt_tol: 1.0e-8
+
+# How the "real" machines are simulated (shared by all systems).
+simulation:
+  ticks_per_sample: 2       # PID at 2 kHz on 1 ms samples (paper Sec. III-C)
+  substeps_per_tick: 10     # RK4 steps per 0.5 ms tick (the play contact is stiff)
+  reference_hold: linear    # theta_ref between samples: linear (default) or zoh
+
+# The fleet: three units of one product. Mechanics deviate from P-hat by a few to 20 percent;
+# each has Coulomb friction, play between motor shaft and crank, a drive with a torque-constant
+# error, a torque lag and a delay of one sample (two 0.5 ms fieldbus cycles: the frame that
+# carries the command and the drive's own synchronization cycle), the PID and the encoder.
+systems:
+  - id: 1
+    mechanics: {l1: 0.05, l2: 0.3, m1: 0.42, J1: 1.05e-4, m2: 0.66, J2: 4.9e-3, m3: 1.15,
+                Jm: 6.3e-4, b_m: 0.012, b_s: 6.0, g: 9.81}
+    friction: {tau_c: 0.25, f_c: 5.0, eps_omega: 0.05, eps_v: 0.005}
+    drive: {k_t: 0.94, T_lag: 4.0e-3, delay_ticks: 2}
+    play: {width: 3.5e-3, stiffness: 1.0e+4, damping: 1.0}
+    pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}
+    encoder: {cpr: 8192, noise_std: 0.0}
+  - id: 2
+    mechanics: {l1: 0.05, l2: 0.3, m1: 0.38, J1: 0.95e-4, m2: 0.57, J2: 4.3e-3, m3: 1.20,
+                Jm: 5.8e-4, b_m: 0.011, b_s: 5.5, g: 9.81}
+    friction: {tau_c: 0.30, f_c: 6.0, eps_omega: 0.05, eps_v: 0.005}
+    drive: {k_t: 0.96, T_lag: 3.5e-3, delay_ticks: 2}
+    play: {width: 2.5e-3, stiffness: 1.0e+4, damping: 1.0}
+    pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}
+    encoder: {cpr: 8192, noise_std: 0.0}
+  - id: 3
+    mechanics: {l1: 0.05, l2: 0.3, m1: 0.44, J1: 1.10e-4, m2: 0.63, J2: 4.7e-3, m3: 0.90,
+                Jm: 6.6e-4, b_m: 0.013, b_s: 4.5, g: 9.81}
+    friction: {tau_c: 0.20, f_c: 4.0, eps_omega: 0.05, eps_v: 0.005}
+    drive: {k_t: 0.92, T_lag: 3.0e-3, delay_ticks: 2}
+    play: {width: 4.5e-3, stiffness: 1.0e+4, damping: 1.0}
+    pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}
+    encoder: {cpr: 8192, noise_std: 0.0}

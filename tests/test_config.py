@@ -1,0 +1,50 @@
+"""Config validation: bad input fails before any job with a message naming the key."""
+
+import subprocess
+
+import pytest
+import yaml
+
+from conftest import ROOT
+from hotstart.config import ConfigError, validate
+
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def test_default_and_smoke_configs_are_valid(config):
+    validate(config, SCHEMA)
+    from conftest import load_config
+
+    validate(load_config("smoke.yaml"), SCHEMA)
+
+
+@pytest.mark.parametrize(
+    ("mutate", "key"),
+    [
+        (lambda c: c.update(N=-5), "'N'"),
+        (lambda c: c.pop("dt"), "'dt'"),
+        (lambda c: c["tasks"][3].update(k_left=110), "'tasks/3'"),
+        (lambda c: c.update(example_system=4), "'example_system'"),
+        (lambda c: c.update(example_task={"x_min": 0.09, "k_left": 48, "k_right": 48}),
+         "'example_task'"),
+        (lambda c: c["systems"][1]["drive"].pop("T_lag"), "'systems/1/drive'"),
+        (lambda c: c["systems"][2].update(id=1), "'systems'"),
+        (lambda c: c["ilc"].update(gamma="1.0e3"), "'ilc/gamma'"),
+        (lambda c: c["simulation"].update(reference_hold="cubic"), "'simulation/reference_hold'"),
+        (lambda c: c["model"].update(mass=1.0), "'model'"),
+    ],
+)
+def test_bad_config_names_the_key(config_copy, mutate, key):
+    mutate(config_copy)
+    with pytest.raises(ConfigError, match=key):
+        validate(config_copy, SCHEMA)
+
+
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path, config_copy):
+    config_copy["tasks"][0]["k_right"] = 120
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(config_copy))
+    out = subprocess.run(["snakemake", "-n", "--configfile", str(bad)], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert out.returncode != 0
+    assert "tasks/0" in out.stdout + out.stderr

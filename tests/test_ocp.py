@@ -1,0 +1,61 @@
+"""The control step (Eq. 2, 5, 6) and the model correction step (Eq. 3) on P-hat."""
+
+import numpy as np
+import pytest
+
+from hotstart.model import ModelParams, simulate, x_slider_np
+from hotstart.tasks import Task, tasks_from_config
+
+
+def _check_solution(sol, task, params):
+    assert sol.info.success, sol.info
+    # Re-simulate the optimal torque on the model: the constraints must hold on that simulation.
+    x = simulate(sol.tau_ff, params)
+    np.testing.assert_allclose(x[0], sol.theta_ref, atol=1e-6)
+    assert abs(x[0, -1] - 3 * np.pi) < 1e-6 and abs(x[1, -1]) < 1e-5
+    assert x[0, 0] == np.pi and x[1, 0] == 0.0
+    i_left, i_right = task.constraint_indices(150)
+    xs = x_slider_np(x[0])
+    assert xs[i_left] >= task.x_min - 1e-7 and xs[i_right] >= task.x_min - 1e-7
+    return xs
+
+
+def test_example_task_on_model(steps):
+    control, _ = steps
+    task, params = Task(0.0745, 48, 48), ModelParams()
+    sol = control.solve(task, params)
+    xs = _check_solution(sol, task, params)
+    # Both slider constraints are active: the optimum leans on them.
+    i_left, i_right = task.constraint_indices(150)
+    assert xs[i_left] == pytest.approx(task.x_min, abs=1e-6)
+    assert xs[i_right] == pytest.approx(task.x_min, abs=1e-6)
+    assert sol.tau_ff[-1] == 0.0
+
+
+def test_every_task_feasible_on_model(steps, config):
+    control, _ = steps
+    params = ModelParams.from_dict(config["model"])
+    for task in tasks_from_config(config):
+        _check_solution(control.solve(task, params), task, params)
+
+
+def test_solver_reused_across_tasks(steps):
+    control, _ = steps
+    solver = control._solver
+    control.solve(Task(0.07, 40, 40), ModelParams())
+    control.solve(Task(0.08, 52, 44), ModelParams(m3=1.2))
+    assert control._solver is solver
+
+
+def test_correction_recovers_input_error(steps):
+    control, correction = steps
+    task, params = Task(0.0745, 48, 48), ModelParams()
+    u = control.solve(task, params).tau_ff
+    k = np.arange(150)
+    alpha_true = 0.8 * np.sin(2 * np.pi * k / 150) - 0.3
+    theta_meas = simulate(u + alpha_true, params)[0]
+    sol = correction.solve(u, theta_meas, np.zeros(150), params, (1e-4, 3.0, 3.0))
+    assert sol.info.success
+    assert np.abs(sol.theta_model - theta_meas).max() < 1e-4
+    # alpha of the last sample does not act on the angle; the rest is recovered.
+    assert np.abs(sol.alpha[:-2] - alpha_true[:-2]).max() < 0.05

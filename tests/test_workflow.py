@@ -1,0 +1,88 @@
+"""The Snakemake workflow: the plan of the paper study and the smoke study end to end."""
+
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import jsonschema
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import ROOT, load_config
+
+RUN_SCHEMA = json.loads((ROOT / "workflow" / "schemas" / "run.schema.json").read_text())
+
+
+def job_counts(text: str) -> dict[str, int]:
+    """Job counts from the 'Job stats' table Snakemake prints."""
+    table = text.split("Job stats:", 1)[1]
+    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
+def copy_workflow(dest: Path) -> Path:
+    for name in ("Snakefile", "workflow", "config"):
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy(src, dest / name)
+    return dest
+
+
+def snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess:
+    out = subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    return out
+
+
+def test_dry_run_plans_one_job_per_pair(tmp_path):
+    root = copy_workflow(tmp_path)
+    counts = job_counts(snakemake(root, "-n", "--cores", "2").stdout)
+    assert counts["benchmark_ilc"] == 72
+    assert counts["build_solver"] == 2 and counts["benchmark_dataset"] == 1
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory):
+    root = copy_workflow(tmp_path_factory.mktemp("smoke"))
+    snakemake(root, "--cores", "2", "--configfile", "config/smoke.yaml")
+    return root
+
+
+def test_smoke_study_outputs(smoke):
+    config = load_config("smoke.yaml")
+    runs = sorted((smoke / "results" / "benchmark").glob("sys*/task*.json"))
+    assert len(runs) == 3 * 4
+    records = [json.loads(p.read_text()) for p in runs]
+    for rec in records:
+        jsonschema.validate(rec, RUN_SCHEMA)
+        assert rec["n_iterations"] == config["ilc"]["iterations"] and not rec["failed"]
+    first_nu = np.array([max(r["nu"][0]) for r in records])
+    assert (first_nu > config["ilc"]["nu_tolerance"]).mean() > 0.5  # the benchmark violates
+    table = pd.read_csv(smoke / "results" / "benchmark" / "dataset.csv")
+    assert len(table) == 12 and set(table["system"]) == {1, 2, 3}
+    assert list(table["task"].unique()) == [1, 2, 3, 4]
+    assert table["converged"].all()  # reported, not targeted: a failure here is a finding
+    assert table["iterations_to_converge"].between(1, config["ilc"]["iterations"]).all()
+    assert np.isfinite(table[["p1", "p2", "p3", "p4", "initial_motion"]].to_numpy()).all()
+    refs = np.load(smoke / "results" / "benchmark" / "theta_ref.npz")
+    keys = [f"sys{s}_task{t:02d}" for s in (1, 2, 3) for t in (1, 2, 3, 4)]
+    assert sorted(refs.files) == sorted(keys)
+    assert refs["sys1_task02"].shape == (150,)
+    for name in ("fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc"):
+        for ext in ("png", "pdf"):
+            assert (smoke / "results" / "figures" / f"{name}.{ext}").stat().st_size > 10_000
+    assert list((smoke / "results" / "logs" / "benchmark_ilc").glob("*.log"))
+    assert list((smoke / "results" / "benchmarks" / "benchmark_ilc").glob("*.tsv"))
+
+
+def test_rerunning_one_pair_gives_identical_bytes(smoke):
+    target = "results/benchmark/sys2/task03.json"
+    before = (smoke / target).read_bytes()
+    out = snakemake(smoke, "--cores", "1", "--configfile", "config/smoke.yaml",
+                    "--forcerun", "benchmark_ilc", target)
+    assert "benchmark_ilc" in out.stdout + out.stderr
+    assert (smoke / target).read_bytes() == before

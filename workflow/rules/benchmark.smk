@@ -1,0 +1,46 @@
+rule benchmark_ilc:
+    """The benchmark ILC run of one machine-task pair (paper Sec. IV-A)."""
+    input:
+        control="results/solvers/control_step.so",
+        correction="results/solvers/correction_step.so",
+        code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile"),
+    output:
+        "results/benchmark/sys{system}/task{task}.json",
+    params:
+        pair=benchmark_pair,
+    log:
+        "results/logs/benchmark_ilc/sys{system}_task{task}.log",
+    benchmark:
+        "results/benchmarks/benchmark_ilc/sys{system}_task{task}.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/benchmark_ilc.py"
+
+
+rule benchmark_dataset:
+    """All benchmark runs as one table (dataset.csv) and the last theta_ref of each run."""
+    input:
+        runs=benchmark_runs,
+        code=library("dataset", "runfile"),
+    output:
+        table=report(
+            "results/benchmark/dataset.csv",
+            caption="../report/dataset.rst",
+            category="Benchmark",
+        ),
+        theta_ref="results/benchmark/theta_ref.npz",
+    log:
+        "results/logs/benchmark_dataset.log",
+    benchmark:
+        "results/benchmarks/benchmark_dataset.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/benchmark_dataset.py"

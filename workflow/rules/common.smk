@@ -1,0 +1,57 @@
+import sys
+from pathlib import Path
+
+from snakemake.utils import validate
+
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
+
+from hotstart.config import check_config  # noqa: E402
+from hotstart.study import example_task_number, pair_config, system_ids, task_numbers  # noqa: E402
+
+validate(config, schema="../schemas/config.schema.yaml")
+check_config(config)
+
+SYSTEMS = system_ids(config)
+TASKS = [f"{k:02d}" for k in task_numbers(config)]
+EXAMPLE_SYSTEM = int(config["example_system"])
+EXAMPLE_TASK = f"{example_task_number(config):02d}"
+LIBRARY = Path(workflow.basedir) / "workflow" / "scripts" / "hotstart"
+STUDY_ENV = "../envs/study.yaml"
+
+
+wildcard_constraints:
+    system="|".join(str(s) for s in SYSTEMS),
+    task="|".join(TASKS),
+    step="control_step|correction_step",
+
+
+def library(*modules):
+    """Library source files a rule depends on (code changes rerun the rule)."""
+    return [str(LIBRARY / f"{m}.py") for m in modules]
+
+
+def benchmark_runs(wildcards=None):
+    """All benchmark run files, one per machine-task pair."""
+    return expand("results/benchmark/sys{system}/task{task}.json", system=SYSTEMS, task=TASKS)
+
+
+def example_run(wildcards=None):
+    """The benchmark run of the example task on the example system (Fig. 3, 5, 6)."""
+    return f"results/benchmark/sys{EXAMPLE_SYSTEM}/task{EXAMPLE_TASK}.json"
+
+
+def benchmark_pair(wildcards):
+    """The config parts the ILC run of one pair depends on."""
+    return pair_config(config, int(wildcards.system), int(wildcards.task))
+
+
+FIGURES = ["fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc"]
+
+
+def final_outputs():
+    """Everything the study produces so far."""
+    return [
+        "results/benchmark/dataset.csv",
+        "results/benchmark/theta_ref.npz",
+        *expand("results/figures/{name}.{ext}", name=FIGURES, ext=["png", "pdf"]),
+    ]

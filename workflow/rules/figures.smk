@@ -1,0 +1,73 @@
+rule fig3_input_parametrization:
+    """Fig. 3: the input parametrization tau(p), on the example run's last p."""
+    input:
+        run=example_run,
+        code=library("figures"),
+    output:
+        png=report(
+            "results/figures/fig3_input_parametrization.png",
+            caption="../report/fig3.rst",
+            category="Figures",
+        ),
+        pdf="results/figures/fig3_input_parametrization.pdf",
+    params:
+        figure="fig3",
+    log:
+        "results/logs/fig3_input_parametrization.log",
+    benchmark:
+        "results/benchmarks/fig3_input_parametrization.tsv"
+    threads: 1
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/figure.py"
+
+
+rule fig5_tasks:
+    """Fig. 5: the tasks' x_min, k_left and k_right."""
+    input:
+        run=example_run,
+        code=library("figures"),
+    output:
+        png=report(
+            "results/figures/fig5_tasks.png", caption="../report/fig5.rst", category="Figures"
+        ),
+        pdf="results/figures/fig5_tasks.pdf",
+    params:
+        figure="fig5",
+        tasks=config["tasks"],
+        N=config["N"],
+    log:
+        "results/logs/fig5_tasks.log",
+    benchmark:
+        "results/benchmarks/fig5_tasks.tsv"
+    threads: 1
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/figure.py"
+
+
+rule fig6_benchmark_ilc:
+    """Fig. 6: torque, slider displacement and J over the benchmark ILC iterations."""
+    input:
+        run=example_run,
+        code=library("figures"),
+    output:
+        png=report(
+            "results/figures/fig6_benchmark_ilc.png",
+            caption="../report/fig6.rst",
+            category="Figures",
+        ),
+        pdf="results/figures/fig6_benchmark_ilc.pdf",
+    params:
+        figure="fig6",
+    log:
+        "results/logs/fig6_benchmark_ilc.log",
+    benchmark:
+        "results/benchmarks/fig6_benchmark_ilc.tsv"
+    threads: 1
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/figure.py"

@@ -1,0 +1,141 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Config of the hot-starting study (config/config.yaml).
+type: object
+additionalProperties: false
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+  task:
+    type: object
+    additionalProperties: false
+    required: [x_min, k_left, k_right]
+    properties:
+      x_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.1,
+              description: "slider height to clear (m); the stroke is 2 l1 = 0.1 m"}
+      k_left: {type: integer, minimum: 2}
+      k_right: {type: integer, minimum: 2}
+  mechanics:
+    type: object
+    additionalProperties: false
+    required: [l1, l2, m1, J1, m2, J2, m3, Jm, b_m, b_s, g]
+    properties:
+      l1: {$ref: "#/$defs/positive"}
+      l2: {$ref: "#/$defs/positive"}
+      m1: {$ref: "#/$defs/positive"}
+      J1: {$ref: "#/$defs/positive"}
+      m2: {$ref: "#/$defs/positive"}
+      J2: {$ref: "#/$defs/positive"}
+      m3: {$ref: "#/$defs/positive"}
+      Jm: {$ref: "#/$defs/positive"}
+      b_m: {$ref: "#/$defs/nonnegative"}
+      b_s: {$ref: "#/$defs/nonnegative"}
+      g: {$ref: "#/$defs/nonnegative"}
+  system:
+    type: object
+    additionalProperties: false
+    required: [id, mechanics, friction, drive, play, pid, encoder]
+    properties:
+      id: {type: integer, minimum: 1, description: "system identifier s"}
+      mechanics: {$ref: "#/$defs/mechanics"}
+      friction:
+        type: object
+        additionalProperties: false
+        required: [tau_c, f_c, eps_omega, eps_v]
+        properties:
+          tau_c: {$ref: "#/$defs/nonnegative", description: "motor Coulomb friction [N m]"}
+          f_c: {$ref: "#/$defs/nonnegative", description: "slider Coulomb friction [N]"}
+          eps_omega: {$ref: "#/$defs/positive", description: "tanh regularization [rad/s]"}
+          eps_v: {$ref: "#/$defs/positive", description: "tanh regularization [m/s]"}
+      drive:
+        type: object
+        additionalProperties: false
+        required: [k_t, T_lag, delay_ticks]
+        properties:
+          k_t: {$ref: "#/$defs/positive", description: "torque produced per torque commanded"}
+          T_lag: {$ref: "#/$defs/positive", description: "first-order torque lag [s]"}
+          delay_ticks: {type: integer, minimum: 0, maximum: 20, description: "delay in controller ticks"}
+      play:
+        type: object
+        additionalProperties: false
+        required: [width, stiffness, damping]
+        properties:
+          width: {$ref: "#/$defs/nonnegative", description: "backlash between motor and crank [rad]"}
+          stiffness: {$ref: "#/$defs/positive", description: "contact stiffness [N m/rad]"}
+          damping: {$ref: "#/$defs/nonnegative", description: "contact damping [N m s/rad]"}
+      pid:
+        type: object
+        additionalProperties: false
+        required: [Kp, Ki, Kd]
+        properties:
+          Kp: {$ref: "#/$defs/nonnegative"}
+          Ki: {$ref: "#/$defs/nonnegative"}
+          Kd: {$ref: "#/$defs/nonnegative"}
+      encoder:
+        type: object
+        additionalProperties: false
+        required: [cpr, noise_std]
+        properties:
+          cpr: {type: integer, minimum: 4, description: "counts per revolution"}
+          noise_std: {$ref: "#/$defs/nonnegative", description: "angle noise before quantization [rad]"}
+required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems]
+properties:
+  seed: {type: integer, minimum: 0}
+  N: {type: integer, minimum: 10, description: "samples per task"}
+  dt: {$ref: "#/$defs/positive", description: "sample time [s]"}
+  example_task: {$ref: "#/$defs/task"}
+  example_system: {type: integer, minimum: 1}
+  tasks:
+    type: array
+    minItems: 1
+    maxItems: 99
+    items: {$ref: "#/$defs/task"}
+  model:
+    description: "the approximate model P-hat: mechanics, torque constant, smooth Coulomb friction"
+    type: object
+    additionalProperties: false
+    required: [l1, l2, m1, J1, m2, J2, m3, Jm, b_m, b_s, g, k_t, tau_c, f_c, eps_omega, eps_v]
+    properties:
+      l1: {$ref: "#/$defs/positive"}
+      l2: {$ref: "#/$defs/positive"}
+      m1: {$ref: "#/$defs/positive"}
+      J1: {$ref: "#/$defs/positive"}
+      m2: {$ref: "#/$defs/positive"}
+      J2: {$ref: "#/$defs/positive"}
+      m3: {$ref: "#/$defs/positive"}
+      Jm: {$ref: "#/$defs/positive"}
+      b_m: {$ref: "#/$defs/nonnegative"}
+      b_s: {$ref: "#/$defs/nonnegative"}
+      g: {$ref: "#/$defs/nonnegative"}
+      k_t: {$ref: "#/$defs/positive"}
+      tau_c: {$ref: "#/$defs/nonnegative"}
+      f_c: {$ref: "#/$defs/nonnegative"}
+      eps_omega: {$ref: "#/$defs/positive"}
+      eps_v: {$ref: "#/$defs/positive"}
+  ilc:
+    type: object
+    additionalProperties: false
+    required: [iterations, gamma, sigma_theta, sigma_alpha, sigma_dalpha, cost_tolerance,
+               nu_tolerance, model_substeps, ipopt_max_iter, ipopt_tol]
+    properties:
+      iterations: {type: integer, minimum: 1}
+      gamma: {$ref: "#/$defs/nonnegative"}
+      sigma_theta: {$ref: "#/$defs/positive"}
+      sigma_alpha: {$ref: "#/$defs/positive"}
+      sigma_dalpha: {$ref: "#/$defs/positive"}
+      cost_tolerance: {$ref: "#/$defs/positive"}
+      nu_tolerance: {$ref: "#/$defs/positive"}
+      model_substeps: {type: integer, minimum: 1}
+      ipopt_max_iter: {type: integer, minimum: 1}
+      ipopt_tol: {$ref: "#/$defs/positive"}
+  simulation:
+    type: object
+    additionalProperties: false
+    required: [ticks_per_sample, substeps_per_tick, reference_hold]
+    properties:
+      ticks_per_sample: {type: integer, minimum: 1}
+      substeps_per_tick: {type: integer, minimum: 1}
+      reference_hold: {enum: [linear, zoh]}
+  systems:
+    type: array
+    minItems: 1
+    items: {$ref: "#/$defs/system"}

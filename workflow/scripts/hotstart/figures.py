@@ -1,0 +1,135 @@
+"""The paper's figures drawn from run records (Fig. 3, 5 and 6)."""
+
+from __future__ import annotations
+
+import io
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .runtime import write_atomic  # noqa: E402
+from .tasks import Task, tau_from_p  # noqa: E402
+
+plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 9,
+                     "axes.grid": True, "grid.alpha": 0.3})
+
+
+def save_figure(fig: plt.Figure, *paths: str) -> None:
+    """Save ``fig`` to each path (format from the suffix), atomically, and close it."""
+    for path in paths:
+        buf = io.BytesIO()
+        fig.savefig(buf, format=str(path).rsplit(".", 1)[-1], bbox_inches="tight",
+                    metadata={"CreationDate": None} if str(path).endswith(".pdf") else {})
+        write_atomic(path, buf.getvalue())
+    plt.close(fig)
+
+
+def _constraint_markers(ax, task: Task, n: int, **kw) -> None:
+    i_left, i_right = task.constraint_indices(n)
+    ax.plot([i_left + 1, i_right + 1], [task.x_min * 1e3] * 2, "v", ms=7, **kw)
+
+
+def input_parametrization(record: dict) -> plt.Figure:
+    """Fig. 3: tau(p) by linear interpolation over the breakpoints (Eq. 9-10)."""
+    task = Task(record["x_min"], record["k_left"], record["k_right"])
+    n = record["N"]
+    p = np.asarray(record["p"][-1])
+    tau = tau_from_p(p, task, n)
+    k = np.arange(1, n + 1)
+    knots = task.breakpoints(n)
+    fig, ax = plt.subplots(figsize=(6, 3))
+    ax.plot(k, tau, color="C0", label=r"$\tau$ = interpolation of $[p_1, p_2, p_3, p_4, 0]$")
+    ax.plot(knots, np.append(p, 0.0), "o", color="C3", label="breakpoints")
+    names = [r"$p_1$", r"$p_2$", r"$p_3$", r"$p_4$", "0"]
+    offsets = [(6, 4), (6, -12), (6, 4), (-22, -4), (-12, 6)]
+    for x, y, name, off in zip(knots, np.append(p, 0.0), names, offsets, strict=True):
+        ax.annotate(name, (x, y), textcoords="offset points", xytext=off)
+    xlab = ["1", r"$k_{left}$", r"$N-k_{right}$", r"$N-1, N$"]
+    values = ["1", knots[1], knots[2], f"{n - 1}, {n}"]
+    ticks = [f"{lab}\n({v})" for lab, v in zip(xlab, values, strict=True)]
+    ax.set_xticks(knots[[0, 1, 2, 4]], ticks)
+    ax.set_xlabel("sample k")
+    ax.set_ylabel(r"feedforward torque $\tau$ [N m]")
+    ax.set_title(f"Input parametrization, task x_min = {task.x_min}, k_left = {task.k_left}, "
+                 f"k_right = {task.k_right} (system {record['system']}, last ILC iteration)")
+    ax.legend(loc="lower left")
+    return fig
+
+
+def tasks_figure(tasks: list[Task], n: int, record: dict | None = None) -> plt.Figure:
+    """Fig. 5: the tasks' x_min, k_left and k_right, over a slider displacement for context."""
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.4), gridspec_kw={"width_ratios": [3, 2]})
+    levels = sorted({t.x_min for t in tasks})
+    colors = {x: f"C{i}" for i, x in enumerate(levels)}
+    if record is not None and record["n_iterations"]:
+        ax1.plot(np.arange(1, n + 1), np.asarray(record["x_slider"][-1]) * 1e3, color="0.5",
+                 label=f"x_slider, system {record['system']} task {record['task']:02d} (converged)")
+    for t in tasks:
+        _constraint_markers(ax1, t, n, color=colors[t.x_min], alpha=0.7)
+    for x in levels:
+        ax1.plot([], [], "v", color=colors[x], label=f"x_min = {x * 1e3:.1f} mm")
+    ax1.set_xlabel("sample k")
+    ax1.set_ylabel("slider position [mm]")
+    ax1.set_title(r"Constraints $x_{slider}(k) \geq x_{min}$ at $k_{left}$ and $N - k_{right}$")
+    ax1.legend(loc="lower center", fontsize=7)
+    for j, x in enumerate(reversed(levels)):
+        pts = np.array([(t.k_left, t.k_right) for t in tasks if t.x_min == x])
+        ax2.scatter(pts[:, 0], pts[:, 1], s=60 * (len(levels) - j) ** 2, facecolors="none",
+                    edgecolors=colors[x], linewidths=1.5, label=f"x_min = {x * 1e3:.1f} mm")
+    ax2.set_xlabel(r"$k_{left}$")
+    ax2.set_ylabel(r"$k_{right}$")
+    ax2.set_title(f"{len(tasks)} tasks: (k_left, k_right) for each x_min")
+    ax2.margins(0.15)
+    ax2.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    fig.tight_layout()
+    return fig
+
+
+def benchmark_ilc(record: dict) -> plt.Figure:
+    """Fig. 6: motor torque, slider displacement and cost J over the ILC iterations."""
+    n = record["N"]
+    task = Task(record["x_min"], record["k_left"], record["k_right"])
+    k = np.arange(1, n + 1)
+    its = record["n_iterations"]
+    cmap = plt.get_cmap("viridis")
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+    for i in range(its):
+        c = cmap(i / max(its - 1, 1))
+        axes[0].plot(k, record["tau"][i], color=c, lw=1.2 if i in (0, its - 1) else 0.7)
+        ends = i in (0, its - 1)
+        axes[1].plot(k, np.asarray(record["x_slider"][i]) * 1e3, color=c,
+                     lw=1.2 if ends else 0.7, label=f"{i + 1}" if ends else None)
+    _constraint_markers(axes[1], task, n, color="C3", label="constraints")
+    axes[0].set_xlabel("sample k")
+    axes[0].set_ylabel(r"motor torque $\tau$ [N m]")
+    axes[0].set_title("Torque (feedforward + PID) per iteration")
+    axes[1].set_xlabel("sample k")
+    axes[1].set_ylabel(r"$x_{slider}$ [mm]")
+    axes[1].set_title("Slider displacement per iteration")
+    axes[1].legend(title="iteration", fontsize=7)
+    inset = axes[1].inset_axes([0.36, 0.08, 0.3, 0.35])
+    lo, hi = task.constraint_indices(n)
+    for i in range(its):
+        inset.plot(k, np.asarray(record["x_slider"][i]) * 1e3,
+                   color=cmap(i / max(its - 1, 1)), lw=0.8)
+    inset.plot([lo + 1], [task.x_min * 1e3], "v", color="C3")
+    inset.set_xlim(lo - 6, lo + 8)
+    inset.set_ylim(task.x_min * 1e3 - 5, task.x_min * 1e3 + 3)
+    inset.tick_params(labelsize=6)
+    it_axis = np.arange(1, its + 1)
+    axes[2].plot(it_axis, record["J"], "o-", label=r"$\mathcal{J}$")
+    axes[2].plot(it_axis, record["E"], "s--", ms=3, label="E")
+    conv = record["iterations_to_converge"]
+    if conv is not None:
+        axes[2].axvline(conv, color="C2", ls=":", label=f"converged at {conv}")
+    axes[2].set_xlabel("iteration")
+    axes[2].set_ylabel("cost")
+    axes[2].set_title(r"$\mathcal{J} = E + \gamma \sum \nu$")
+    axes[2].legend(fontsize=7)
+    fig.suptitle(f"Benchmark ILC, system {record['system']}, task {record['task']:02d} "
+                 f"(x_min = {task.x_min}, k_left = {task.k_left}, k_right = {task.k_right})")
+    fig.tight_layout()
+    return fig

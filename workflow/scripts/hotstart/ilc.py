@@ -1,0 +1,155 @@
+"""The two-step ILC loop (Sec. II-A), its cost (Eq. 7-8) and the convergence rule (Sec. III-B).
+
+Iteration 1 applies the initialization: the benchmark's control step on P-hat with alpha = 0
+(Sec. IV-A), or a hot start (p, theta_ref). Each later iteration i runs the model correction step
+on iteration i-1's measured angle and commanded torque, then the control step with alpha_i, and
+applies the new p and theta_ref. theta_ref is the control step's predicted angle; only tau_ff =
+tau(p) reaches the plant (alpha corrects the model, it is not applied); the correction step sees
+the total commanded torque (feedforward + PID), so alpha is pure model error, and E counts the
+PID torque too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .model import ModelParams
+from .ocp import ControlStep, CorrectionStep
+from .plant import Experiment, Plant
+from .tasks import Task, tau_from_p
+
+THETA_END = 3 * np.pi
+
+
+@dataclass(frozen=True)
+class ILCSettings:
+    """Settings of the ILC and of its cost and convergence rule."""
+
+    iterations: int = 10
+    gamma: float = 1e3
+    sigma_theta: float = 1e-3
+    sigma_alpha: float = 0.3
+    sigma_dalpha: float = 0.3
+    cost_tolerance: float = 0.05
+    nu_tolerance: float = 2e-2
+
+    @classmethod
+    def from_config(cls, d: dict) -> ILCSettings:
+        keys = ("iterations", "gamma", "sigma_theta", "sigma_alpha", "sigma_dalpha",
+                "cost_tolerance", "nu_tolerance")
+        return cls(**{k: d[k] for k in keys})
+
+
+def constraint_violation(theta: np.ndarray, x_slider: np.ndarray, task: Task) -> np.ndarray:
+    """nu (4) of Eq. 8 from measured signals (paper sample k is index k - 1)."""
+    n = theta.size
+    i_left, i_right = task.constraint_indices(n)
+    return np.array([
+        abs(theta[n - 1] - THETA_END),
+        abs(theta[n - 2] - THETA_END),
+        10 * np.pi * max(0.0, task.x_min - x_slider[i_left]),
+        10 * np.pi * max(0.0, task.x_min - x_slider[i_right]),
+    ])
+
+
+def cost(tau: np.ndarray, nu: np.ndarray, gamma: float) -> tuple[float, float]:
+    """(E, J) with E = tau^T tau (Eq. 5) and J = E + gamma sum(nu) (Eq. 7)."""
+    e = float(np.dot(tau, tau))
+    return e, e + gamma * float(np.sum(nu))
+
+
+def iterations_to_converge(J: list[float], nu: list[np.ndarray], cost_tolerance: float = 0.05,
+                           nu_tolerance: float = 2e-2) -> int | None:
+    """First 1-based iteration from which the rule holds at every later one, else None.
+
+    The rule at iteration i: |J_i - J_final| <= cost_tolerance |J_final| and every nu_i entry below
+    nu_tolerance, with J_final the last iteration's cost.
+    """
+    if not J:
+        return None
+    final = J[-1]
+    ok = [abs(j - final) <= cost_tolerance * abs(final)
+          and bool(np.all(np.asarray(v) < nu_tolerance)) for j, v in zip(J, nu, strict=True)]
+    first = None
+    for i in range(len(ok) - 1, -1, -1):
+        if not ok[i]:
+            break
+        first = i + 1
+    return first
+
+
+@dataclass
+class Iteration:
+    """What one ILC iteration applied and measured."""
+
+    p: np.ndarray
+    theta_ref: np.ndarray
+    alpha: np.ndarray
+    experiment: Experiment
+    E: float
+    nu: np.ndarray
+    J: float
+
+
+@dataclass
+class ILCRun:
+    """A whole ILC run: its iterations and the status of every solve."""
+
+    iterations: list[Iteration] = field(default_factory=list)
+    solves: list[dict] = field(default_factory=list)
+    failed: bool = False
+
+    def J(self) -> list[float]:
+        return [it.J for it in self.iterations]
+
+    def nu(self) -> list[np.ndarray]:
+        return [it.nu for it in self.iterations]
+
+
+def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
+            correction: CorrectionStep, settings: ILCSettings,
+            init: tuple[np.ndarray, np.ndarray] | None = None,
+            rng: np.random.Generator | None = None) -> ILCRun:
+    """Run ``settings.iterations`` ILC iterations of ``task`` on ``plant``.
+
+    ``init`` = (p, theta_ref) hot-starts iteration 1; without it iteration 1 is the benchmark
+    (control step on P-hat, alpha = 0). A solve that still fails after its retry ends the run:
+    its status is recorded and ``failed`` is set; the iterations done so far are kept.
+    """
+    n = control.n
+    run = ILCRun()
+    alpha = np.zeros(n)
+    warm = None
+    if init is None:
+        sol = control.solve(task, model, alpha)
+        run.solves.append({"iteration": 1, "step": "control", **sol.info.to_dict()})
+        if not sol.info.success:
+            run.failed = True
+            return run
+        p, theta_ref, warm = sol.p, sol.theta_ref, sol.w
+    else:
+        p, theta_ref = np.asarray(init[0], dtype=float), np.asarray(init[1], dtype=float)
+    sigma = (settings.sigma_theta, settings.sigma_alpha, settings.sigma_dalpha)
+    for i in range(1, settings.iterations + 1):
+        if i > 1:
+            prev = run.iterations[-1].experiment
+            corr = correction.solve(prev.tau, prev.theta, alpha, model, sigma)
+            run.solves.append({"iteration": i, "step": "correction", **corr.info.to_dict()})
+            if not corr.info.success:
+                run.failed = True
+                return run
+            alpha = corr.alpha
+            sol = control.solve(task, model, alpha, warm)
+            run.solves.append({"iteration": i, "step": "control", **sol.info.to_dict()})
+            if not sol.info.success:
+                run.failed = True
+                return run
+            p, theta_ref, warm = sol.p, sol.theta_ref, sol.w
+        exp = plant.run(tau_from_p(p, task, n), theta_ref, rng)
+        nu = constraint_violation(exp.theta, exp.x_slider, task)
+        e, j = cost(exp.tau, nu, settings.gamma)
+        run.iterations.append(Iteration(p=np.asarray(p, dtype=float), theta_ref=theta_ref,
+                                        alpha=alpha.copy(), experiment=exp, E=e, nu=nu, J=j))
+    return run

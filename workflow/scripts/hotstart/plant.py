@@ -1,0 +1,208 @@
+"""The simulated "real" machines (Sec. III-C): the slider-crank with what P-hat leaves out.
+
+Each machine differs from P-hat in its physical parameters and adds: smooth Coulomb friction at the
+motor and the slider, play (backlash) between motor shaft and crank, a drive with a torque
+constant error, a first-order torque lag and a delay of whole controller ticks, a PID loop at the
+controller rate (2 kHz: two 0.5 ms ticks per 1 ms sample, tau_ff held over each sample) and an
+incremental encoder that quantizes the motor angle.
+
+The controller interpolates theta_ref linearly between the 1 ms samples by default, as a motion
+controller does with a position setpoint. Holding it instead (``reference_hold="zoh"``) gives a
+sawtooth tracking error whose mean is a torque of about -Kp omega T_tick / 2 even on a perfect
+trajectory; ILC, which plans with zero PID torque, then settles with a biased constraint error.
+
+Continuous state [theta_m, omega_m, theta_c, omega_c, tau_m]: motor angle and speed, crank angle
+and speed, torque produced by the drive. The play is a dead zone of width ``play`` in the
+motor-crank angle difference with contact stiffness ``k_play`` and damping ``c_play``; the contact
+only pushes. The encoder reads the motor angle; the measured x_slider is that angle through the
+nominal geometry, as on the rig, which measures nothing else.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import casadi as ca
+import numpy as np
+
+from .model import ModelParams, crank_torque, x_slider_np
+
+DRIVE_KEYS = ("play", "k_play", "c_play", "T_lag", "Kp", "Ki", "Kd", "cpr", "noise_std")
+
+
+@dataclass(frozen=True)
+class PlantParams:
+    """A machine: its mechanics (``model``), the drive, the play, the PID and the encoder."""
+
+    model: ModelParams
+    play: float
+    k_play: float
+    c_play: float
+    T_lag: float
+    delay_ticks: int
+    Kp: float
+    Ki: float
+    Kd: float
+    cpr: int
+    noise_std: float = 0.0
+
+    @classmethod
+    def from_config(cls, d: dict) -> PlantParams:
+        """Build from a ``systems`` entry of the config (mechanics, friction, drive, ...)."""
+        mech = dict(d["mechanics"])
+        mech.update(d["friction"])
+        mech["k_t"] = d["drive"]["k_t"]
+        return cls(
+            model=ModelParams.from_dict(mech),
+            play=float(d["play"]["width"]),
+            k_play=float(d["play"]["stiffness"]),
+            c_play=float(d["play"]["damping"]),
+            T_lag=float(d["drive"]["T_lag"]),
+            delay_ticks=int(d["drive"]["delay_ticks"]),
+            Kp=float(d["pid"]["Kp"]),
+            Ki=float(d["pid"]["Ki"]),
+            Kd=float(d["pid"]["Kd"]),
+            cpr=int(d["encoder"]["cpr"]),
+            noise_std=float(d["encoder"]["noise_std"]),
+        )
+
+    def vector(self) -> np.ndarray:
+        """Numeric parameters in the order the rollout Function takes them."""
+        drive = [float(getattr(self, k)) for k in DRIVE_KEYS]
+        return np.concatenate([self.model.vector(), drive])
+
+    def to_dict(self) -> dict:
+        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "model"}
+        out["model"] = self.model.to_dict()
+        return out
+
+
+@dataclass
+class Experiment:
+    """Signals of one closed-loop run, per 1 ms sample (N) unless named ``*_ticks``."""
+
+    theta: np.ndarray  # encoder reading of the motor angle at each sample
+    x_slider: np.ndarray  # measured slider position: encoder angle through the geometry
+    tau: np.ndarray  # total commanded torque (feedforward + PID), mean over the sample's ticks
+    tau_ff: np.ndarray
+    theta_crank: np.ndarray  # true crank angle (simulation only, not measured on a rig)
+    x_slider_true: np.ndarray
+    ticks: dict
+
+
+def _continuous(n_model: int) -> ca.Function:
+    z = ca.SX.sym("z", 5)
+    u = ca.SX.sym("u")  # torque command reaching the drive
+    pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
+    mp = pp[:n_model]
+    q = {k: mp[i] for i, k in enumerate(ModelParams.names())}
+    d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
+    theta_m, omega_m, theta_c, omega_c, tau_m = z[0], z[1], z[2], z[3], z[4]
+    gap = theta_m - theta_c
+    half = 0.5 * d["play"]
+    depth = gap - ca.fmin(ca.fmax(gap, -half), half)
+    raw = d["k_play"] * depth + d["c_play"] * (omega_m - omega_c)
+    tau_b = ca.if_else(depth > 0, ca.fmax(raw, 0), ca.if_else(depth < 0, ca.fmin(raw, 0), 0))
+    motor = tau_m - q["b_m"] * omega_m - q["tau_c"] * ca.tanh(omega_m / q["eps_omega"]) - tau_b
+    j_c, torque = crank_torque(theta_c, omega_c, q)
+    zdot = ca.vertcat(
+        omega_m,
+        motor / q["Jm"],
+        omega_c,
+        (tau_b + torque) / j_c,
+        (q["k_t"] * u - tau_m) / d["T_lag"],
+    )
+    return ca.Function("plant_ode", [z, u, pp], [zdot])
+
+
+def tick_function(delay_ticks: int, tick: float, substeps: int) -> ca.Function:
+    """One controller tick: encoder, PID, delay line, then the plant over ``tick`` seconds."""
+    n_model = len(ModelParams.names())
+    ode = _continuous(n_model)
+    nz = 7 + delay_ticks  # continuous (5), PID integral, previous error, delay line
+    z = ca.SX.sym("z", nz)
+    inp = ca.SX.sym("in", 3)  # tau_ff, theta_ref, angle noise
+    pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
+    d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
+    q_step = 2 * np.pi / d["cpr"]
+    theta_enc = q_step * ca.floor((z[0] + inp[2]) / q_step + 0.5)
+    err = inp[1] - theta_enc
+    e_int = z[5] + err * tick
+    u_cmd = inp[0] + d["Kp"] * err + d["Ki"] * e_int + d["Kd"] * (err - z[6]) / tick
+    if delay_ticks:
+        u_drive = z[7]
+        line = ca.vertcat(z[8:], u_cmd)
+    else:
+        u_drive = u_cmd
+        line = ca.SX(0, 1)
+    x = z[:5]
+    h = tick / substeps
+    for _ in range(substeps):
+        k1 = ode(x, u_drive, pp)
+        k2 = ode(x + h / 2 * k1, u_drive, pp)
+        k3 = ode(x + h / 2 * k2, u_drive, pp)
+        k4 = ode(x + h * k3, u_drive, pp)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    z_next = ca.vertcat(x, e_int, err, line)
+    out = ca.vertcat(theta_enc, u_cmd, z[2], z[4], z[0] - z[2])
+    return ca.Function("tick", [z, inp, pp], [z_next, out])
+
+
+class Plant:
+    """Closed-loop rollout of one machine for N samples, built once per structure."""
+
+    OUTPUTS = ("theta_enc", "u_cmd", "theta_crank", "tau_m", "gap")
+
+    def __init__(self, params: PlantParams, n: int, dt: float = 1e-3, ticks_per_sample: int = 2,
+                 substeps: int = 10, reference_hold: str = "linear") -> None:
+        if reference_hold not in ("linear", "zoh"):
+            raise ValueError(f"reference_hold must be 'linear' or 'zoh', not {reference_hold!r}")
+        self.params, self.n, self.dt, self.tps = params, n, dt, ticks_per_sample
+        self.reference_hold = reference_hold
+        tick = tick_function(params.delay_ticks, dt / ticks_per_sample, substeps)
+        self._nz = tick.size1_in(0)
+        self._roll = tick.mapaccum("rollout", n * ticks_per_sample)
+        self._pv = params.vector()
+
+    def initial_state(self) -> np.ndarray:
+        """At rest at theta = pi, the crank resting on the play under gravity (gap = -play/2)."""
+        z0 = np.zeros(self._nz)
+        z0[0] = np.pi
+        z0[2] = np.pi + 0.5 * self.params.play
+        return z0
+
+    def reference_ticks(self, theta_ref: np.ndarray) -> np.ndarray:
+        """theta_ref at the controller ticks: linearly interpolated between samples, or held."""
+        if self.reference_hold == "zoh":
+            return np.repeat(theta_ref, self.tps)
+        t_ticks = np.arange(self.n * self.tps) / self.tps
+        return np.interp(t_ticks, np.arange(self.n), theta_ref)
+
+    def run_ticks(self, tau_ff_ticks: np.ndarray, theta_ref_ticks: np.ndarray,
+                  noise_ticks: np.ndarray | None = None) -> dict[str, np.ndarray]:
+        """Tick-level signals (values at the start of each tick) for tick-level inputs."""
+        nt = self.n * self.tps
+        noise = np.zeros(nt) if noise_ticks is None else np.asarray(noise_ticks, dtype=float)
+        inp = np.vstack([tau_ff_ticks, theta_ref_ticks, noise])
+        _, out = self._roll(self.initial_state(), inp, self._pv)
+        out = np.array(out)
+        return {k: out[i].copy() for i, k in enumerate(self.OUTPUTS)}
+
+    def run(self, tau_ff: np.ndarray, theta_ref: np.ndarray,
+            rng: np.random.Generator | None = None) -> Experiment:
+        """One experiment: tau_ff and theta_ref (N samples), held over each sample's ticks."""
+        tau_ff = np.asarray(tau_ff, dtype=float)
+        theta_ref = np.asarray(theta_ref, dtype=float)
+        nt = self.n * self.tps
+        noise = None
+        if self.params.noise_std > 0:
+            if rng is None:
+                raise ValueError("noise_std > 0 needs a seeded rng")
+            noise = rng.normal(0.0, self.params.noise_std, nt)
+        sig = self.run_ticks(np.repeat(tau_ff, self.tps), self.reference_ticks(theta_ref), noise)
+        theta = sig["theta_enc"][:: self.tps]
+        tau = sig["u_cmd"].reshape(self.n, self.tps).mean(axis=1)
+        crank = sig["theta_crank"][:: self.tps]
+        l1, l2 = self.params.model.l1, self.params.model.l2
+        return Experiment(theta=theta, x_slider=x_slider_np(theta), tau=tau, tau_ff=tau_ff,
+                          theta_crank=crank, x_slider_true=x_slider_np(crank, l1, l2), ticks=sig)

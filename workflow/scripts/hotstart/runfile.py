@@ -1,0 +1,71 @@
+"""Run files: one JSON document per ILC run (schema: workflow/schemas/run.schema.json)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from .ilc import ILCRun
+from .runtime import package_versions
+from .tasks import Task
+
+SCHEMA_VERSION = 1
+SIGNALS = ("theta_ref", "tau_ff", "tau", "theta", "x_slider", "alpha")
+
+
+def _floats(a) -> list[float]:
+    return [float(v) for v in np.asarray(a, dtype=float).ravel()]
+
+
+def run_record(run: ILCRun, *, system: int, task_number: int, task: Task, method: str,
+               n: int, dt: float, budget: int, iterations_to_converge: int | None,
+               seed: list[int], config_sha256: str) -> dict:
+    """The JSON-ready record of an ILC run: per-iteration lists plus summary and provenance."""
+    its = run.iterations
+    rec: dict = {
+        "schema_version": SCHEMA_VERSION,
+        "method": method,
+        "system": int(system),
+        "task": int(task_number),
+        **task.to_dict(),
+        "N": int(n),
+        "dt": float(dt),
+        "budget": int(budget),
+        "n_iterations": len(its),
+        "p": [_floats(it.p) for it in its],
+    }
+    for name in SIGNALS:
+        if name in ("theta_ref", "alpha"):
+            rec[name] = [_floats(getattr(it, name)) for it in its]
+        else:
+            rec[name] = [_floats(getattr(it.experiment, name)) for it in its]
+    rec["E"] = [float(it.E) for it in its]
+    rec["nu"] = [_floats(it.nu) for it in its]
+    rec["J"] = [float(it.J) for it in its]
+    rec["iterations_to_converge"] = iterations_to_converge
+    rec["converged"] = iterations_to_converge is not None
+    rec["failed"] = bool(run.failed)
+    rec["solves"] = run.solves
+    rec["seed"] = [int(s) for s in seed]
+    rec["provenance"] = {"packages": package_versions(), "config_sha256": config_sha256}
+    return rec
+
+
+def dumps(record: dict) -> str:
+    """Deterministic JSON text of a record (NaN is refused)."""
+    return json.dumps(record, allow_nan=False, separators=(",", ":")) + "\n"
+
+
+def load(path: str | Path) -> dict:
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def initial_motion(record: dict) -> float:
+    """||x_slider,1 - x_slider,last||_2 of a run (Sec. V); NaN when it has no iteration."""
+    xs = record["x_slider"]
+    if not xs:
+        return float("nan")
+    return float(np.linalg.norm(np.asarray(xs[0]) - np.asarray(xs[-1])))

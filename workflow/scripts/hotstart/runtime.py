@@ -1,0 +1,71 @@
+"""Process set-up shared by the rule scripts: thread caps, logging, atomic writes, provenance."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import sys
+import tempfile
+from importlib import metadata
+from pathlib import Path
+
+THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+               "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")
+PACKAGES = ("casadi", "numpy", "scipy", "pandas", "scikit-learn", "torch", "matplotlib",
+            "joblib", "snakemake")
+
+
+def limit_threads(threads: int) -> None:
+    """Cap BLAS/OpenMP threads at the job's ``threads`` (call before importing numpy)."""
+    for var in THREAD_VARS:
+        os.environ[var] = str(int(threads))
+    if "numpy" in sys.modules:
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(int(threads))
+
+
+def redirect_log(path: str | os.PathLike) -> None:
+    """Send this process's stderr (warnings, tracebacks) to the rule's log file."""
+    sys.stderr = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the process
+
+
+def package_versions() -> dict[str, str]:
+    """Versions of the study's packages that are installed (provenance)."""
+    out = {"python": platform.python_version()}
+    for name in PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            continue
+    return out
+
+
+def config_hash(obj: object) -> str:
+    """SHA-256 of the canonical JSON of ``obj`` (the config part a result depends on)."""
+    text = json.dumps(obj, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    mode = "wb" if isinstance(data, bytes) else "w"
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, mode) as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def atomic_target(path: str | os.PathLike) -> Path:
+    """A temporary sibling of ``path`` to write into, then ``os.replace`` onto ``path``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return path.with_name(f".{path.stem}.tmp{path.suffix}")
