@@ -100,3 +100,23 @@ def test_failed_solve_is_recorded_and_counted(config):
     row = table.iloc[0]
     assert row["failed"] and not row["converged"] and table["iterations_to_converge"].isna().all()
     assert refs == {}
+
+
+def test_burner_run_is_the_benchmark_first_iteration_of_the_reference_task(
+        config, steps, example_benchmark):
+    from hotstart.burner import burner_run, default_parameters
+    from hotstart.model import ModelParams
+    from hotstart.study import make_plant
+
+    pc, run = example_benchmark
+    task = Task.from_dict(config["example_task"])
+    p, theta_ref = default_parameters(steps[0], ModelParams.from_dict(config["model"]), task)
+    runs = {s: burner_run(make_plant(pair_config(config, s, 1)), p, theta_ref, task)
+            for s in (1, 2, 3)}
+    np.testing.assert_allclose(runs[1], run.iterations[0].experiment.x_slider, atol=1e-12)
+    assert runs[1].shape == (150,)
+    # Similar but not identical machines: the burner runs differ by a fraction of a millimetre
+    # to a few millimetres.
+    for a, b in ((1, 2), (1, 3), (2, 3)):
+        gap = np.abs(runs[a] - runs[b]).max()
+        assert 1e-4 < gap < 2e-2
