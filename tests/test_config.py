@@ -48,3 +48,16 @@ def test_snakemake_refuses_bad_config_before_any_job(tmp_path, config_copy):
                          capture_output=True, text=True)
     assert out.returncode != 0
     assert "tasks/0" in out.stdout + out.stderr
+
+
+@pytest.mark.parametrize(
+    ("mutate", "key"),
+    [
+        (lambda c: c["systems"][0]["drive"].update(T_lag=1e-6), "'systems/0/drive/T_lag'"),
+        (lambda c: c["systems"][2]["play"].update(stiffness=1e7), "'systems/2/play/stiffness'"),
+    ],
+)
+def test_plant_too_stiff_for_its_integration_step(config_copy, mutate, key):
+    mutate(config_copy)
+    with pytest.raises(ConfigError, match=key):
+        validate(config_copy, SCHEMA)

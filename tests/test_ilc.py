@@ -39,6 +39,7 @@ def test_constraint_violation_eq8():
         ([5.0, 5.0, 5.0], [OK, OK, np.array([0, 0, 0.03, 0])], None),  # violated at the end
         ([5.0, 5.0, 5.0], [np.full(4, 0.02), OK, OK], 2),  # the tolerance is strict
         ([5.0, 5.2, 5.0], [OK] * 3, 1),  # 4% off the final value is within 5%
+        ([5.0, 5.25, 5.0], [OK] * 3, 3),  # exactly 5% off is not "less than 5%"
         ([5.0, 5.3, 5.0], [OK] * 3, 3),
         ([], [], None),
     ],

@@ -3,7 +3,7 @@ rule benchmark_ilc:
     input:
         control="results/solvers/control_step.so",
         correction="results/solvers/correction_step.so",
-        code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile"),
+        code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
     output:
         "results/benchmark/sys{system}/task{task}.json",
     params:

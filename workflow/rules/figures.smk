@@ -2,7 +2,7 @@ rule fig3_input_parametrization:
     """Fig. 3: the input parametrization tau(p), on the example run's last p."""
     input:
         run=example_run,
-        code=library("figures"),
+        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig3_input_parametrization.png",
@@ -17,6 +17,8 @@ rule fig3_input_parametrization:
     benchmark:
         "results/benchmarks/fig3_input_parametrization.tsv"
     threads: 1
+    resources:
+        mem_mb=500,
     conda:
         STUDY_ENV
     script:
@@ -27,7 +29,7 @@ rule fig5_tasks:
     """Fig. 5: the tasks' x_min, k_left and k_right."""
     input:
         run=example_run,
-        code=library("figures"),
+        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig5_tasks.png", caption="../report/fig5.rst", category="Figures"
@@ -42,6 +44,8 @@ rule fig5_tasks:
     benchmark:
         "results/benchmarks/fig5_tasks.tsv"
     threads: 1
+    resources:
+        mem_mb=500,
     conda:
         STUDY_ENV
     script:
@@ -52,7 +56,7 @@ rule fig6_benchmark_ilc:
     """Fig. 6: torque, slider displacement and J over the benchmark ILC iterations."""
     input:
         run=example_run,
-        code=library("figures"),
+        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig6_benchmark_ilc.png",
@@ -67,6 +71,8 @@ rule fig6_benchmark_ilc:
     benchmark:
         "results/benchmarks/fig6_benchmark_ilc.tsv"
     threads: 1
+    resources:
+        mem_mb=500,
     conda:
         STUDY_ENV
     script:

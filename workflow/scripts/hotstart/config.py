@@ -57,6 +57,37 @@ def check_config(config: dict) -> None:
     unknown = sorted(set(config["model"]) - set(ModelParams.names()))
     if unknown:
         raise ConfigError(f"config key 'model': unknown parameter(s) {unknown}")
+    check_integration_steps(config)
+
+
+def check_integration_steps(config: dict) -> None:
+    """The plant's RK4 step must resolve the torque lag and the play contact of every system.
+
+    RK4 is stable for real eigenvalues down to about -2.8 / h and imaginary ones up to 2.8 / h;
+    the checks keep a margin: h / T_lag <= 1/3 and omega_contact h <= 2.
+    """
+    import numpy as np
+
+    from .model import CRANK_TERMS
+
+    sim = config["simulation"]
+    h = float(config["dt"]) / int(sim["ticks_per_sample"]) / int(sim["substeps_per_tick"])
+    for i, entry in enumerate(config["systems"]):
+        t_lag = float(entry["drive"]["T_lag"])
+        if h > t_lag / 3:
+            raise ConfigError(
+                f"config key 'systems/{i}/drive/T_lag': {t_lag} s is too short for the RK4 step "
+                f"of {h:g} s (need T_lag >= 3 h; raise simulation/substeps_per_tick)")
+        mech = {**entry["mechanics"], **entry["friction"], "k_t": entry["drive"]["k_t"]}
+        params = ModelParams.from_dict(mech)
+        j_crank = float(CRANK_TERMS(np.pi, params.vector())[0])
+        reduced = params.Jm * j_crank / (params.Jm + j_crank)
+        omega = np.sqrt(float(entry["play"]["stiffness"]) / reduced)
+        if omega * h > 2:
+            raise ConfigError(
+                f"config key 'systems/{i}/play/stiffness': the contact mode ({omega:.0f} rad/s) "
+                f"is too stiff for the RK4 step of {h:g} s (need omega h <= 2; raise "
+                "simulation/substeps_per_tick)")
 
 
 def validate(config: dict, schema_path: str | Path) -> None:

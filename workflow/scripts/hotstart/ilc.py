@@ -49,8 +49,8 @@ def constraint_violation(theta: np.ndarray, x_slider: np.ndarray, task: Task) ->
     return np.array([
         abs(theta[n - 1] - THETA_END),
         abs(theta[n - 2] - THETA_END),
-        10 * np.pi * max(0.0, task.x_min - x_slider[i_left]),
-        10 * np.pi * max(0.0, task.x_min - x_slider[i_right]),
+        10 * np.pi * np.maximum(0.0, task.x_min - x_slider[i_left]),  # NaN stays NaN
+        10 * np.pi * np.maximum(0.0, task.x_min - x_slider[i_right]),
     ])
 
 
@@ -64,13 +64,13 @@ def iterations_to_converge(J: list[float], nu: list[np.ndarray], cost_tolerance:
                            nu_tolerance: float = 2e-2) -> int | None:
     """First 1-based iteration from which the rule holds at every later one, else None.
 
-    The rule at iteration i: |J_i - J_final| <= cost_tolerance |J_final| and every nu_i entry below
-    nu_tolerance, with J_final the last iteration's cost.
+    The rule at iteration i: J_i differs less than cost_tolerance |J_final| from J_final, the last
+    iteration's cost, and every nu_i entry is below nu_tolerance (Sec. III-B).
     """
     if not J:
         return None
     final = J[-1]
-    ok = [abs(j - final) <= cost_tolerance * abs(final)
+    ok = [abs(j - final) < cost_tolerance * abs(final)
           and bool(np.all(np.asarray(v) < nu_tolerance)) for j, v in zip(J, nu, strict=True)]
     first = None
     for i in range(len(ok) - 1, -1, -1):

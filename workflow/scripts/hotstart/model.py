@@ -18,6 +18,8 @@ import numpy as np
 class ModelParams:
     """Physical parameters of one slider-crank (SI units).
 
+    ``J1`` and ``J2`` are the inertias of crank and rod about their centres of mass (at l1/2 and
+    mid-rod); ``Jm`` is the rotor inertia.
     ``k_t`` scales the commanded torque (torque-constant error), ``tau_c`` and ``f_c`` are smooth
     (tanh) Coulomb friction levels at the motor and the slider with regularization speeds
     ``eps_omega`` and ``eps_v``. The nominal P-hat has k_t = 1 and no Coulomb friction.

@@ -23,6 +23,7 @@ import casadi as ca
 import numpy as np
 
 from .model import N_PARAMS, ModelParams, dynamics, geometry, rk4_step
+from .runtime import write_atomic
 from .tasks import Task, interpolation_matrix
 
 THETA_START, THETA_END = np.pi, 3 * np.pi
@@ -141,7 +142,8 @@ class ControlStep:
         alpha = SYM.sym("alpha", n)
         m = SYM.sym("M", n, 4)
         mp = SYM.sym("mp", N_PARAMS)
-        _, xs = geometry(x[0, :].T, mp[0], mp[1])
+        names = ModelParams.names()
+        _, xs = geometry(x[0, :].T, mp[names.index("l1")], mp[names.index("l2")])
         gaps = x[:, 1:] - step(x[:, : n - 1], (u + alpha)[: n - 1].T, ca.repmat(mp, 1, n - 1))
         # x_slider at every sample; the task's two constraint samples get lower bound x_min through
         # lbg, the others none, so the constraint Jacobian stays diagonal in theta.
@@ -240,13 +242,11 @@ def compile_solver(step: type[ControlStep] | type[CorrectionStep], library: str,
     The shared library is loaded by ``step(..., library=library)``; it holds the model functions
     only, so IPOPT options stay free at load time.
     """
-    work = Path(library).parent
-    work.mkdir(parents=True, exist_ok=True)
     solver = ca.nlpsol(step.name, "ipopt", step(n, dt, substeps, library=None).nlp())
-    with tempfile.TemporaryDirectory(dir=work) as tmp:
+    with tempfile.TemporaryDirectory() as tmp:
         c_file = Path(tmp) / f"{step.name}.c"
         cwd = os.getcwd()
-        os.chdir(tmp)
+        os.chdir(tmp)  # generate_dependencies writes into the working directory
         try:
             solver.generate_dependencies(c_file.name)
         finally:
@@ -255,4 +255,4 @@ def compile_solver(step: type[ControlStep] | type[CorrectionStep], library: str,
         cc = compiler or os.environ.get("CC", "gcc")
         subprocess.run([cc, *flags.split(), "-fPIC", "-shared", str(c_file), "-o", str(out)],
                        check=True)
-        os.replace(out, library)
+        write_atomic(library, out.read_bytes())

@@ -125,6 +125,7 @@ def tick_function(delay_ticks: int, tick: float, substeps: int) -> ca.Function:
     pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
     q_step = 2 * np.pi / d["cpr"]
+    # cpr counts per revolution after decoding; the reading rounds to the nearest count.
     theta_enc = q_step * ca.floor((z[0] + inp[2]) / q_step + 0.5)
     err = inp[1] - theta_enc
     e_int = z[5] + err * tick
@@ -154,21 +155,28 @@ class Plant:
     OUTPUTS = ("theta_enc", "u_cmd", "theta_crank", "tau_m", "gap")
 
     def __init__(self, params: PlantParams, n: int, dt: float = 1e-3, ticks_per_sample: int = 2,
-                 substeps: int = 10, reference_hold: str = "linear") -> None:
+                 substeps: int = 10, reference_hold: str = "linear",
+                 geometry: tuple[float, float] = (0.05, 0.3)) -> None:
         if reference_hold not in ("linear", "zoh"):
             raise ValueError(f"reference_hold must be 'linear' or 'zoh', not {reference_hold!r}")
         self.params, self.n, self.dt, self.tps = params, n, dt, ticks_per_sample
         self.reference_hold = reference_hold
+        self.geometry = geometry  # nominal (l1, l2) through which the rig derives x_slider
         tick = tick_function(params.delay_ticks, dt / ticks_per_sample, substeps)
         self._nz = tick.size1_in(0)
         self._roll = tick.mapaccum("rollout", n * ticks_per_sample)
         self._pv = params.vector()
 
-    def initial_state(self) -> np.ndarray:
-        """At rest at theta = pi, the crank resting on the play under gravity (gap = -play/2)."""
+    def initial_state(self, theta_ref0: float = np.pi) -> np.ndarray:
+        """At rest at theta = pi, the crank resting on the play under gravity (gap = -play/2).
+
+        The PID's previous error starts at the first error, so a reference that does not start
+        exactly at pi gives no derivative kick.
+        """
         z0 = np.zeros(self._nz)
         z0[0] = np.pi
         z0[2] = np.pi + 0.5 * self.params.play
+        z0[6] = theta_ref0 - np.pi  # pi is on the encoder grid for any cpr divisible by 2
         return z0
 
     def reference_ticks(self, theta_ref: np.ndarray) -> np.ndarray:
@@ -184,7 +192,7 @@ class Plant:
         nt = self.n * self.tps
         noise = np.zeros(nt) if noise_ticks is None else np.asarray(noise_ticks, dtype=float)
         inp = np.vstack([tau_ff_ticks, theta_ref_ticks, noise])
-        _, out = self._roll(self.initial_state(), inp, self._pv)
+        _, out = self._roll(self.initial_state(float(theta_ref_ticks[0])), inp, self._pv)
         out = np.array(out)
         return {k: out[i].copy() for i, k in enumerate(self.OUTPUTS)}
 
@@ -204,5 +212,6 @@ class Plant:
         tau = sig["u_cmd"].reshape(self.n, self.tps).mean(axis=1)
         crank = sig["theta_crank"][:: self.tps]
         l1, l2 = self.params.model.l1, self.params.model.l2
-        return Experiment(theta=theta, x_slider=x_slider_np(theta), tau=tau, tau_ff=tau_ff,
+        return Experiment(theta=theta, x_slider=x_slider_np(theta, *self.geometry), tau=tau,
+                          tau_ff=tau_ff,
                           theta_crank=crank, x_slider_true=x_slider_np(crank, l1, l2), ticks=sig)

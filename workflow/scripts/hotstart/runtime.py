@@ -28,8 +28,14 @@ def limit_threads(threads: int) -> None:
 
 
 def redirect_log(path: str | os.PathLike) -> None:
-    """Send this process's stderr (warnings, tracebacks) to the rule's log file."""
-    sys.stderr = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the process
+    """Send this process's stderr to the rule's log file, at the descriptor level too.
+
+    Python warnings and tracebacks, and what C code (IPOPT, gcc) writes to stderr, all land in
+    the log.
+    """
+    log = open(path, "w", buffering=1)  # noqa: SIM115 - lives as long as the process
+    os.dup2(log.fileno(), 2)
+    sys.stderr = log
 
 
 def package_versions() -> dict[str, str]:

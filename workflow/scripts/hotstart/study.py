@@ -60,7 +60,8 @@ def make_plant(pc: dict) -> Plant:
     """The simulated machine of a pair config."""
     sim = pc["simulation"]
     return Plant(PlantParams.from_config(pc["machine"]), int(pc["N"]), float(pc["dt"]),
-                 int(sim["ticks_per_sample"]), int(sim["substeps_per_tick"]), sim["reference_hold"])
+                 int(sim["ticks_per_sample"]), int(sim["substeps_per_tick"]), sim["reference_hold"],
+                 (float(pc["model"]["l1"]), float(pc["model"]["l2"])))
 
 
 def make_steps(pc: dict, control_library: str | None = None,
