@@ -15,6 +15,8 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/solvers.smk"
 include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/direct.smk"
+include: "workflow/rules/burner.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -108,3 +108,69 @@ systems:
     play: {width: 4.5e-3, stiffness: 1.0e+4, damping: 1.0}
     pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}
     encoder: {cpr: 8192, noise_std: 0.0}
+
+# ---------------------------------------------------------------------------------------------
+# Hot-starting (Sec. IV-B, IV-C, V)
+
+# Training pairs (Sec. V-A): tasks_per_system random tasks of each training system, drawn
+# independently; every other pair is a validation pair and informs no choice of model or setting.
+split:
+  train_systems: [2, 3]
+  tasks_per_system: 7
+  seed: 2022
+
+# Direct approach (Sec. IV-B): forest 1 maps [x_min, k_left, k_right, s] to p, forest 2 maps p to
+# theta_ref. Each tree is grown on a bootstrap sample and a random subset of features_per_tree
+# inputs (the paper's per-tree feature subset psi_j); the restart with the lowest out-of-bag MSE
+# is kept.
+forest:
+  n_estimators: 50
+  max_depth: 5
+  min_samples_split: 2
+  features_per_tree: 3      # of 4 inputs for forest 1, of the 4 entries of p for forest 2
+  restarts: 10
+  seed: 2022
+  theta_ref_inputs: oob     # forest 2 learns from forest 1's out-of-bag p (oob) or converged p
+
+# Burner-run approach (Sec. IV-C). The burner run's default parameters are the benchmark
+# initialization of the example task.
+simulator:
+  samples: 1000             # virtual machines in the randomized simulated set
+  shards: 4                 # jobs of rule simulate
+  seed: 2022
+  fidelity: approximate     # approximate: P-hat + smooth Coulomb friction + the PID; plant: also
+                            # the drive lag and delay, the play and the encoder (an ablation)
+  ocp_substeps: 2           # RK4 steps per sample in the labels' OCP (friction is stiff at rest)
+  # Normal noise on P-hat's parameters, relative standard deviations (the paper perturbs arm
+  # lengths, gravity, friction, torque, ...). The real machines lie within 2.5 sigma.
+  relative_std: {l1: 0.01, l2: 0.01, m1: 0.1, J1: 0.1, m2: 0.1, J2: 0.1, m3: 0.12, Jm: 0.1,
+                 b_m: 0.15, b_s: 0.15, g: 0.01, k_t: 0.04}
+  # Coulomb friction, absent from P-hat: normal with these means and standard deviations,
+  # clipped at zero.
+  friction_mean: {tau_c: 0.25, f_c: 5.0}
+  friction_std: {tau_c: 0.1, f_c: 2.0}
+  # Tasks of the virtual machines: x_min uniform, k_left and k_right uniform integers.
+  task_ranges: {x_min: [0.070, 0.080], k_left: [40, 52], k_right: [40, 52]}
+  # Used by fidelity: plant only (the approximate simulator has none of these).
+  plant_extras: {T_lag: [3.5e-3, 0.5e-3], delay_ticks: 2, play: [3.5e-3, 1.0e-3],
+                 stiffness: 1.0e+4, damping: 1.0, cpr: 8192}
+  pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}   # the rigs' PID, known to the engineer
+
+# The two-legged network (Fig. 7).
+network:
+  burner_hidden: 64         # burner leg: 150 -> burner_hidden -> 16
+  burner_features: 16
+  trunk_hidden: 64          # [16 burner features, 3 task parameters] -> trunk_hidden
+  bottleneck: 16            # trunk -> 16 -> theta_ref (150)
+  epochs: 300
+  batch_size: 64
+  learning_rate: 1.0e-3
+  real_weight: 10.0         # loss weight of a real training pair relative to a simulated sample
+  holdout_fraction: 0.1     # of the simulated set, for the validation loss and learning curve
+  seed: 2022
+  threads: 2
+
+# The hot-started ILC runs (Sec. V): same budget and convergence rule as the benchmark.
+# "mean" is a diagnostic baseline that predicts the training pairs' mean p and theta_ref.
+hotstart:
+  methods: [direct, burner, mean]

@@ -1,10 +1,23 @@
 # Smoke study: the paper's shape (3 machines, the full ILC budget) on 4 tasks that include the
 # example task. Used by the tests and CI; runs end to end in well under 3 minutes:
 #   snakemake --cores 2 --configfile config/smoke.yaml
-# Snakemake merges this file over config/config.yaml (lists are replaced), so everything that is
-# not set here is the paper study's config.
+# Snakemake merges this file over config/config.yaml (nested keys are merged, lists replaced), so
+# everything not set here is the paper study's config.
 tasks:
   - {x_min: 0.070, k_left: 40, k_right: 40}   # 01
   - {x_min: 0.0745, k_left: 48, k_right: 48}  # 02 (the example task)
   - {x_min: 0.080, k_left: 44, k_right: 52}   # 03
   - {x_min: 0.080, k_left: 52, k_right: 44}   # 04
+
+# The hot-start half at toy size: 2 + 2 training pairs, a tiny forest, network and simulated set.
+split:
+  tasks_per_system: 2
+forest:
+  n_estimators: 10
+  restarts: 2
+simulator:
+  samples: 40
+  shards: 2
+network:
+  epochs: 30
+  batch_size: 16

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from snakemake.utils import update_config
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
@@ -21,7 +22,7 @@ def load_config(*overrides: str) -> dict:
         config = yaml.safe_load(fh)
     for name in overrides:
         with open(ROOT / "config" / name) as fh:
-            config.update(yaml.safe_load(fh))
+            update_config(config, yaml.safe_load(fh))
     return config
 
 

@@ -79,13 +79,14 @@ def test_torque_reversal_crosses_the_play(machine):
 def test_only_the_non_idealities_separate_plant_and_model(config):
     """With every non-ideality switched off the plant reproduces P-hat."""
     nominal = ModelParams.from_dict(config["model"])
-    ideal = PlantParams(model=nominal, play=0.0, k_play=1e5, c_play=1.0, T_lag=2e-5,
-                        delay_ticks=0, Kp=0.0, Ki=0.0, Kd=0.0, cpr=2**40)
+    ideal = PlantParams(model=nominal, play=0.0, k_play=1e4, c_play=1.0, T_lag=0.0,
+                        delay_ticks=0, Kp=0.0, Ki=0.0, Kd=0.0, cpr=0)
     control = ControlStep(N, 1e-3)
     sol = control.solve(Task(0.0745, 48, 48), nominal)
-    exp = Plant(ideal, N, substeps=50).run(sol.tau_ff, sol.theta_ref)
+    exp = Plant(ideal, N, substeps=1).run(sol.tau_ff, sol.theta_ref)
     model = simulate(sol.tau_ff, nominal)[0]
-    assert np.abs(exp.theta - model).max() < 2e-3
+    # Two RK4 steps of 0.5 ms against one of 1 ms: the same trajectory to integration error.
+    assert np.abs(exp.theta - model).max() < 1e-5
     real = Plant(PlantParams.from_config(system_config(config, 1)), N)
     mismatch = real.run(sol.tau_ff, sol.theta_ref)
     assert np.abs(mismatch.theta - model).max() > 10 * np.abs(exp.theta - model).max()

@@ -1,8 +1,7 @@
 rule benchmark_ilc:
     """The benchmark ILC run of one machine-task pair (paper Sec. IV-A)."""
     input:
-        control="results/solvers/control_step.so",
-        correction="results/solvers/correction_step.so",
+        **ILC_SOLVERS,
         code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
     output:
         "results/benchmark/sys{system}/task{task}.json",

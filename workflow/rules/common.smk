@@ -6,6 +6,7 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.config import check_config  # noqa: E402
+from hotstart.split import split_document  # noqa: E402
 from hotstart.study import example_task_number, pair_config, system_ids, task_numbers  # noqa: E402
 
 validate(config, schema="../schemas/config.schema.yaml")
@@ -17,12 +18,27 @@ EXAMPLE_SYSTEM = int(config["example_system"])
 EXAMPLE_TASK = f"{example_task_number(config):02d}"
 LIBRARY = Path(workflow.basedir) / "workflow" / "scripts" / "hotstart"
 STUDY_ENV = "../envs/study.yaml"
+SPLIT = split_document(config)  # a pure function of the config: every job is planned up front
 
 
 wildcard_constraints:
     system="|".join(str(s) for s in SYSTEMS),
     task="|".join(TASKS),
     step="control_step|correction_step",
+    substeps=r"\d+",
+    shard=r"\d+",
+    method="|".join(config["hotstart"]["methods"]),
+
+
+def solver(step, substeps):
+    """The compiled NLP of an ILC step with ``substeps`` RK4 steps per sample."""
+    return f"results/solvers/{step}_rk{substeps}.so"
+
+
+ILC_SOLVERS = {
+    "control": solver("control_step", config["ilc"]["model_substeps"]),
+    "correction": solver("correction_step", config["ilc"]["model_substeps"]),
+}
 
 
 def library(*modules):
@@ -38,6 +54,23 @@ def benchmark_runs(wildcards=None):
 def example_run(wildcards=None):
     """The benchmark run of the example task on the example system (Fig. 3, 5, 6)."""
     return f"results/benchmark/sys{EXAMPLE_SYSTEM}/task{EXAMPLE_TASK}.json"
+
+
+def burner_pair(wildcards):
+    """The config parts the burner run of one machine depends on."""
+    pc = pair_config(config, int(wildcards.system), example_task_number(config))
+    return {k: v for k, v in pc.items() if k not in ("task", "task_number")}
+
+
+SIMULATOR_CONFIG = {
+    k: config[k] for k in ("N", "dt", "model", "ilc", "simulation", "simulator", "example_task")
+}
+SHARDS = list(range(int(config["simulator"]["shards"])))
+
+
+def simulated_shards(wildcards=None):
+    """All shards of the simulated set."""
+    return expand("results/simulated/shard{shard}.npz", shard=SHARDS)
 
 
 def benchmark_pair(wildcards):

@@ -3,15 +3,14 @@ rule build_solver:
     input:
         code=library("model", "ocp"),
     output:
-        "results/solvers/{step}.so",
+        "results/solvers/{step}_rk{substeps}.so",
     params:
         N=config["N"],
         dt=config["dt"],
-        substeps=config["ilc"]["model_substeps"],
     log:
-        "results/logs/build_solver/{step}.log",
+        "results/logs/build_solver/{step}_rk{substeps}.log",
     benchmark:
-        "results/benchmarks/build_solver/{step}.tsv"
+        "results/benchmarks/build_solver/{step}_rk{substeps}.tsv"
     threads: 1
     resources:
         mem_mb=1500,

@@ -77,7 +77,8 @@ $defs:
         properties:
           cpr: {type: integer, minimum: 4, description: "counts per revolution"}
           noise_std: {$ref: "#/$defs/nonnegative", description: "angle noise before quantization [rad]"}
-required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems]
+required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems,
+           split, forest, simulator, network, hotstart]
 properties:
   seed: {type: integer, minimum: 0}
   N: {type: integer, minimum: 10, description: "samples per task"}
@@ -139,3 +140,109 @@ properties:
     type: array
     minItems: 1
     items: {$ref: "#/$defs/system"}
+  split:
+    type: object
+    additionalProperties: false
+    required: [train_systems, tasks_per_system, seed]
+    properties:
+      train_systems: {type: array, items: {type: integer}, minItems: 1, uniqueItems: true}
+      tasks_per_system: {type: integer, minimum: 1}
+      seed: {type: integer, minimum: 0}
+  forest:
+    type: object
+    additionalProperties: false
+    required: [n_estimators, max_depth, min_samples_split, features_per_tree, restarts, seed,
+               theta_ref_inputs]
+    properties:
+      n_estimators: {type: integer, minimum: 1}
+      max_depth: {type: integer, minimum: 1}
+      min_samples_split: {type: integer, minimum: 2}
+      features_per_tree: {type: integer, minimum: 1, maximum: 4}
+      restarts: {type: integer, minimum: 1}
+      seed: {type: integer, minimum: 0}
+      theta_ref_inputs: {enum: [oob, converged]}
+  simulator:
+    type: object
+    additionalProperties: false
+    required: [samples, shards, seed, fidelity, ocp_substeps, relative_std, friction_mean,
+               friction_std, task_ranges, plant_extras, pid]
+    properties:
+      samples: {type: integer, minimum: 1}
+      shards: {type: integer, minimum: 1}
+      seed: {type: integer, minimum: 0}
+      fidelity: {enum: [approximate, plant]}
+      ocp_substeps: {type: integer, minimum: 1}
+      relative_std:
+        type: object
+        propertyNames: {enum: [l1, l2, m1, J1, m2, J2, m3, Jm, b_m, b_s, g, k_t]}
+        additionalProperties: {$ref: "#/$defs/nonnegative"}
+      friction_mean:
+        type: object
+        additionalProperties: false
+        required: [tau_c, f_c]
+        properties:
+          tau_c: {$ref: "#/$defs/nonnegative"}
+          f_c: {$ref: "#/$defs/nonnegative"}
+      friction_std:
+        type: object
+        additionalProperties: false
+        required: [tau_c, f_c]
+        properties:
+          tau_c: {$ref: "#/$defs/nonnegative"}
+          f_c: {$ref: "#/$defs/nonnegative"}
+      task_ranges:
+        type: object
+        additionalProperties: false
+        required: [x_min, k_left, k_right]
+        properties:
+          x_min: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          k_left: {type: array, items: {type: integer}, minItems: 2, maxItems: 2}
+          k_right: {type: array, items: {type: integer}, minItems: 2, maxItems: 2}
+      plant_extras:
+        type: object
+        additionalProperties: false
+        required: [T_lag, delay_ticks, play, stiffness, damping, cpr]
+        properties:
+          T_lag: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                  description: "mean and standard deviation (s)"}
+          delay_ticks: {type: integer, minimum: 0}
+          play: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                 description: "mean and standard deviation (rad)"}
+          stiffness: {$ref: "#/$defs/positive"}
+          damping: {$ref: "#/$defs/nonnegative"}
+          cpr: {type: integer, minimum: 4}
+      pid:
+        type: object
+        additionalProperties: false
+        required: [Kp, Ki, Kd]
+        properties:
+          Kp: {$ref: "#/$defs/nonnegative"}
+          Ki: {$ref: "#/$defs/nonnegative"}
+          Kd: {$ref: "#/$defs/nonnegative"}
+  network:
+    type: object
+    additionalProperties: false
+    required: [burner_hidden, burner_features, trunk_hidden, bottleneck, epochs, batch_size,
+               learning_rate, real_weight, holdout_fraction, seed, threads]
+    properties:
+      burner_hidden: {type: integer, minimum: 1}
+      burner_features: {type: integer, minimum: 1}
+      trunk_hidden: {type: integer, minimum: 1}
+      bottleneck: {type: integer, minimum: 1}
+      epochs: {type: integer, minimum: 1}
+      batch_size: {type: integer, minimum: 1}
+      learning_rate: {$ref: "#/$defs/positive"}
+      real_weight: {$ref: "#/$defs/nonnegative"}
+      holdout_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      seed: {type: integer, minimum: 0}
+      threads: {type: integer, minimum: 1}
+  hotstart:
+    type: object
+    additionalProperties: false
+    required: [methods]
+    properties:
+      methods:
+        type: array
+        uniqueItems: true
+        minItems: 1
+        items: {enum: [direct, burner, mean]}

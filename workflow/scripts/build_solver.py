@@ -10,5 +10,6 @@ from hotstart.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E4
 STEPS = {"control_step": ControlStep, "correction_step": CorrectionStep}
 
 params = snakemake.params  # noqa: F821
-compile_solver(STEPS[snakemake.wildcards.step], snakemake.output[0], int(params.N),  # noqa: F821
-               float(params.dt), int(params.substeps))
+wildcards = snakemake.wildcards  # noqa: F821
+compile_solver(STEPS[wildcards.step], snakemake.output[0], int(params.N),  # noqa: F821
+               float(params.dt), int(wildcards.substeps))

@@ -57,6 +57,26 @@ def check_config(config: dict) -> None:
     unknown = sorted(set(config["model"]) - set(ModelParams.names()))
     if unknown:
         raise ConfigError(f"config key 'model': unknown parameter(s) {unknown}")
+    for i, system in enumerate(config["split"]["train_systems"]):
+        if int(system) not in ids:
+            raise ConfigError(f"config key 'split/train_systems/{i}': unknown system {system} "
+                              f"(systems are {ids})")
+    if int(config["split"]["tasks_per_system"]) > len(tasks):
+        raise ConfigError(f"config key 'split/tasks_per_system': "
+                          f"{config['split']['tasks_per_system']} exceeds the {len(tasks)} tasks")
+    ranges = config["simulator"]["task_ranges"]
+    for key in ("x_min", "k_left", "k_right"):
+        lo, hi = ranges[key]
+        if lo > hi:
+            raise ConfigError(f"config key 'simulator/task_ranges/{key}': {lo} > {hi}")
+    for k_left in ranges["k_left"]:
+        for k_right in ranges["k_right"]:
+            try:
+                Task(float(ranges["x_min"][0]), int(k_left), int(k_right)).check(n)
+            except ValueError as exc:
+                raise ConfigError(f"config key 'simulator/task_ranges': {exc}") from None
+    if int(config["simulator"]["shards"]) > int(config["simulator"]["samples"]):
+        raise ConfigError("config key 'simulator/shards': more shards than samples")
     check_integration_steps(config)
 
 

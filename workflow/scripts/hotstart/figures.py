@@ -133,3 +133,19 @@ def benchmark_ilc(record: dict) -> plt.Figure:
                  f"(x_min = {task.x_min}, k_left = {task.k_left}, k_right = {task.k_right})")
     fig.tight_layout()
     return fig
+
+
+def loss_curves(curves, metrics: dict) -> plt.Figure:
+    """Training and held-out loss of the network per epoch (held-out: a tenth of the sim set)."""
+    fig, ax = plt.subplots(figsize=(6, 3.4))
+    ax.semilogy(curves["epoch"], curves["train_loss"],
+                label="training (simulated + real, weighted)")
+    ax.semilogy(curves["epoch"], curves["holdout_loss"], label="held-out simulated")
+    ax.axhline(metrics["holdout_loss_burner_shuffled"], color="C3", ls=":",
+               label="held-out, burner runs shuffled")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("MSE(p) + MSE(theta_ref), standardized")
+    ax.set_title(f"Network training: {metrics['simulated_train']} simulated + "
+                 f"{metrics['real_train']} real pairs")
+    ax.legend(fontsize=7)
+    return fig

@@ -32,7 +32,11 @@ DRIVE_KEYS = ("play", "k_play", "c_play", "T_lag", "Kp", "Ki", "Kd", "cpr", "noi
 
 @dataclass(frozen=True)
 class PlantParams:
-    """A machine: its mechanics (``model``), the drive, the play, the PID and the encoder."""
+    """A machine: its mechanics (``model``), the drive, the play, the PID and the encoder.
+
+    ``play = 0`` makes motor and crank one rigid body, ``T_lag = 0`` a drive without lag and
+    ``cpr = 0`` an encoder without quantization: each drops that non-ideality from the model.
+    """
 
     model: ModelParams
     play: float
@@ -90,62 +94,82 @@ class Experiment:
     ticks: dict
 
 
-def _continuous(n_model: int) -> ca.Function:
-    z = ca.SX.sym("z", 5)
+def _continuous(play: bool, lag: bool) -> ca.Function:
+    """ODE of the mechanics (two bodies with play, or one rigid body) and the drive lag.
+
+    State: [theta_m, omega_m, theta_c, omega_c] with play, else [theta, omega]; then tau_m if the
+    drive has a lag (else the drive's torque is k_t u at once).
+    """
+    n_model = len(ModelParams.names())
+    nx = (4 if play else 2) + (1 if lag else 0)
+    z = ca.SX.sym("z", nx)
     u = ca.SX.sym("u")  # torque command reaching the drive
     pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
     mp = pp[:n_model]
     q = {k: mp[i] for i, k in enumerate(ModelParams.names())}
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
-    theta_m, omega_m, theta_c, omega_c, tau_m = z[0], z[1], z[2], z[3], z[4]
-    gap = theta_m - theta_c
-    half = 0.5 * d["play"]
-    depth = gap - ca.fmin(ca.fmax(gap, -half), half)
-    raw = d["k_play"] * depth + d["c_play"] * (omega_m - omega_c)
-    tau_b = ca.if_else(depth > 0, ca.fmax(raw, 0), ca.if_else(depth < 0, ca.fmin(raw, 0), 0))
-    motor = tau_m - q["b_m"] * omega_m - q["tau_c"] * ca.tanh(omega_m / q["eps_omega"]) - tau_b
-    j_c, torque = crank_torque(theta_c, omega_c, q)
-    zdot = ca.vertcat(
-        omega_m,
-        motor / q["Jm"],
-        omega_c,
-        (tau_b + torque) / j_c,
-        (q["k_t"] * u - tau_m) / d["T_lag"],
-    )
-    return ca.Function("plant_ode", [z, u, pp], [zdot])
+    tau_m = z[nx - 1] if lag else q["k_t"] * u
+    theta_m, omega_m = z[0], z[1]
+    motor = tau_m - q["b_m"] * omega_m - q["tau_c"] * ca.tanh(omega_m / q["eps_omega"])
+    if play:
+        theta_c, omega_c = z[2], z[3]
+        gap = theta_m - theta_c
+        half = 0.5 * d["play"]
+        depth = gap - ca.fmin(ca.fmax(gap, -half), half)
+        raw = d["k_play"] * depth + d["c_play"] * (omega_m - omega_c)
+        tau_b = ca.if_else(depth > 0, ca.fmax(raw, 0), ca.if_else(depth < 0, ca.fmin(raw, 0), 0))
+        j_c, torque = crank_torque(theta_c, omega_c, q)
+        rates = [omega_m, (motor - tau_b) / q["Jm"], omega_c, (tau_b + torque) / j_c]
+    else:
+        j_c, torque = crank_torque(theta_m, omega_m, q)
+        rates = [omega_m, (motor + torque) / (q["Jm"] + j_c)]
+    if lag:
+        rates.append((q["k_t"] * u - z[nx - 1]) / d["T_lag"])
+    return ca.Function("plant_ode", [z, u, pp], [ca.vertcat(*rates), tau_m])
 
 
-def tick_function(delay_ticks: int, tick: float, substeps: int) -> ca.Function:
-    """One controller tick: encoder, PID, delay line, then the plant over ``tick`` seconds."""
+def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = True,
+                  lag: bool = True, quantize: bool = True) -> ca.Function:
+    """One controller tick: encoder, PID, delay line, then the plant over ``tick`` seconds.
+
+    The structure flags drop a non-ideality from the model altogether (the simulator of the
+    burner-run approach has neither play, lag nor quantization).
+    """
     n_model = len(ModelParams.names())
-    ode = _continuous(n_model)
-    nz = 7 + delay_ticks  # continuous (5), PID integral, previous error, delay line
+    ode = _continuous(play, lag)
+    nx = ode.size1_in(0)
+    nz = nx + 2 + delay_ticks  # continuous, PID integral, previous error, delay line
     z = ca.SX.sym("z", nz)
     inp = ca.SX.sym("in", 3)  # tau_ff, theta_ref, angle noise
     pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
-    q_step = 2 * np.pi / d["cpr"]
-    # cpr counts per revolution after decoding; the reading rounds to the nearest count.
-    theta_enc = q_step * ca.floor((z[0] + inp[2]) / q_step + 0.5)
+    if quantize:
+        # cpr counts per revolution after decoding; the reading rounds to the nearest count.
+        q_step = 2 * np.pi / d["cpr"]
+        theta_enc = q_step * ca.floor((z[0] + inp[2]) / q_step + 0.5)
+    else:
+        theta_enc = z[0] + inp[2]
     err = inp[1] - theta_enc
-    e_int = z[5] + err * tick
-    u_cmd = inp[0] + d["Kp"] * err + d["Ki"] * e_int + d["Kd"] * (err - z[6]) / tick
+    e_int = z[nx] + err * tick
+    u_cmd = inp[0] + d["Kp"] * err + d["Ki"] * e_int + d["Kd"] * (err - z[nx + 1]) / tick
     if delay_ticks:
-        u_drive = z[7]
-        line = ca.vertcat(z[8:], u_cmd)
+        u_drive = z[nx + 2]
+        line = ca.vertcat(z[nx + 3:], u_cmd)
     else:
         u_drive = u_cmd
         line = ca.SX(0, 1)
-    x = z[:5]
+    x = z[:nx]
+    tau_m = ode(x, u_drive, pp)[1]
     h = tick / substeps
     for _ in range(substeps):
-        k1 = ode(x, u_drive, pp)
-        k2 = ode(x + h / 2 * k1, u_drive, pp)
-        k3 = ode(x + h / 2 * k2, u_drive, pp)
-        k4 = ode(x + h * k3, u_drive, pp)
+        k1 = ode(x, u_drive, pp)[0]
+        k2 = ode(x + h / 2 * k1, u_drive, pp)[0]
+        k3 = ode(x + h / 2 * k2, u_drive, pp)[0]
+        k4 = ode(x + h * k3, u_drive, pp)[0]
         x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     z_next = ca.vertcat(x, e_int, err, line)
-    out = ca.vertcat(theta_enc, u_cmd, z[2], z[4], z[0] - z[2])
+    theta_c = z[2] if play else z[0]
+    out = ca.vertcat(theta_enc, u_cmd, theta_c, tau_m, z[0] - theta_c)
     return ca.Function("tick", [z, inp, pp], [z_next, out])
 
 
@@ -162,7 +186,9 @@ class Plant:
         self.params, self.n, self.dt, self.tps = params, n, dt, ticks_per_sample
         self.reference_hold = reference_hold
         self.geometry = geometry  # nominal (l1, l2) through which the rig derives x_slider
-        tick = tick_function(params.delay_ticks, dt / ticks_per_sample, substeps)
+        self._play, lag, quantize = params.play > 0, params.T_lag > 0, params.cpr > 0
+        tick = tick_function(params.delay_ticks, dt / ticks_per_sample, substeps, self._play,
+                             lag, quantize)
         self._nz = tick.size1_in(0)
         self._roll = tick.mapaccum("rollout", n * ticks_per_sample)
         self._pv = params.vector()
@@ -175,8 +201,10 @@ class Plant:
         """
         z0 = np.zeros(self._nz)
         z0[0] = np.pi
-        z0[2] = np.pi + 0.5 * self.params.play
-        z0[6] = theta_ref0 - np.pi  # pi is on the encoder grid for any cpr divisible by 2
+        nx = self._nz - 2 - self.params.delay_ticks
+        if self._play:
+            z0[2] = np.pi + 0.5 * self.params.play
+        z0[nx + 1] = theta_ref0 - np.pi  # pi is on the encoder grid for any even cpr
         return z0
 
     def reference_ticks(self, theta_ref: np.ndarray) -> np.ndarray:

@@ -1,0 +1,81 @@
+rule burner_run:
+    """A real machine's burner run (Sec. IV-C): its x_slider under the default parameters."""
+    input:
+        control=ILC_SOLVERS["control"],
+        code=library("burner", "plant", "study", "model", "tasks"),
+    output:
+        "results/burner/sys{system}.csv",
+    params:
+        pair=burner_pair,
+        reference_task=config["example_task"],
+    log:
+        "results/logs/burner_run/sys{system}.log",
+    benchmark:
+        "results/benchmarks/burner_run/sys{system}.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/burner_run.py"
+
+
+rule simulate:
+    """One shard of the randomized simulated set: virtual machines, burner runs, OCP labels."""
+    input:
+        control=ILC_SOLVERS["control"],
+        label=solver("control_step", config["simulator"]["ocp_substeps"]),
+        code=library("simulator", "burner", "plant", "model", "tasks", "ocp"),
+    output:
+        "results/simulated/shard{shard}.npz",
+    params:
+        config=SIMULATOR_CONFIG,
+    log:
+        "results/logs/simulate/shard{shard}.log",
+    benchmark:
+        "results/benchmarks/simulate/shard{shard}.tsv"
+    threads: 1
+    resources:
+        mem_mb=800,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/simulate.py"
+
+
+rule train_network:
+    """The two-legged network of Fig. 7 on the simulated set and the real training pairs."""
+    input:
+        simulated=simulated_shards,
+        burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
+        dataset="results/benchmark/dataset.csv",
+        theta_ref="results/benchmark/theta_ref.npz",
+        code=library("network", "burner_data", "training", "figures"),
+    output:
+        model="results/models/network.pt",
+        curves="results/models/network_loss.csv",
+        metrics="results/models/network.json",
+        png=report(
+            "results/figures/network_loss.png",
+            caption="../report/network_loss.rst",
+            category="Hot-start models",
+        ),
+        pdf="results/figures/network_loss.pdf",
+    params:
+        split=SPLIT,
+        tasks=config["tasks"],
+        systems=SYSTEMS,
+        network=config["network"],
+        N=config["N"],
+    log:
+        "results/logs/train_network.log",
+    benchmark:
+        "results/benchmarks/train_network.tsv"
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/train_network.py"

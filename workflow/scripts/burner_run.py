@@ -1,0 +1,26 @@
+"""Rule burner_run: one real machine's response to the fixed default control parameters."""
+
+from hotstart.runtime import limit_threads, redirect_log
+
+redirect_log(snakemake.log[0])  # noqa: F821
+limit_threads(snakemake.threads)  # noqa: F821
+
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from hotstart.burner import burner_run, default_parameters  # noqa: E402
+from hotstart.model import ModelParams  # noqa: E402
+from hotstart.ocp import ControlStep  # noqa: E402
+from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.study import make_plant  # noqa: E402
+from hotstart.tasks import Task  # noqa: E402
+
+pc = snakemake.params.pair  # noqa: F821
+reference = Task.from_dict(snakemake.params.reference_task)  # noqa: F821
+control = ControlStep(int(pc["N"]), float(pc["dt"]), int(pc["ilc"]["model_substeps"]),
+                      library=snakemake.input.control)  # noqa: F821
+p, theta_ref = default_parameters(control, ModelParams.from_dict(pc["model"]), reference)
+rng = np.random.default_rng(np.random.SeedSequence([int(pc["seed"]), int(pc["system"]), 0]))
+x = burner_run(make_plant(pc), p, theta_ref, reference, rng)
+table = pd.DataFrame({"k": np.arange(1, x.size + 1), "x_slider": x})
+write_atomic(snakemake.output[0], table.to_csv(index=False))  # noqa: F821

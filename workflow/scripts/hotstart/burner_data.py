@@ -1,0 +1,55 @@
+"""Datasets of the burner-run approach: the simulated shards and the real training pairs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+
+def load_shards(paths: list[str]) -> dict[str, np.ndarray]:
+    """The simulated set: all shards concatenated in sample order."""
+    parts = [dict(np.load(p)) for p in paths]
+    keys = ("index", "burner", "task", "p", "theta_ref", "params", "success", "status")
+    data = {k: np.concatenate([part[k] for part in parts]) for k in keys}
+    order = np.argsort(data["index"])
+    data = {k: v[order] for k, v in data.items()}
+    data["param_names"] = parts[0]["param_names"]
+    return data
+
+
+def load_burner_runs(paths: dict[int, str]) -> dict[int, np.ndarray]:
+    """Known burner runs of the real machines, by system id."""
+    return {int(s): pd.read_csv(p)["x_slider"].to_numpy(dtype=float) for s, p in paths.items()}
+
+
+def holdout_split(n: int, fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """(train, holdout) indices: a seeded random ``fraction`` of n held out."""
+    order = np.random.default_rng(np.random.SeedSequence([seed, 1])).permutation(n)
+    k = max(1, int(round(fraction * n)))
+    return np.sort(order[k:]), np.sort(order[:k])
+
+
+def training_sets(sim: dict[str, np.ndarray], real: dict[str, np.ndarray], settings: dict
+                  ) -> tuple[dict, dict, dict]:
+    """(train, holdout, counts): simulated samples with a held-out tenth, plus the real pairs.
+
+    Failed label solves are left out and counted; the real pairs (keys burner, task, p, theta)
+    join the training part only, with weight ``real_weight``; simulated samples weigh 1.
+    """
+    ok = np.flatnonzero(sim["success"])
+    fit, held = holdout_split(ok.size, float(settings["holdout_fraction"]), int(settings["seed"]))
+    fit, held = ok[fit], ok[held]
+
+    def block(idx):
+        return {"burner": sim["burner"][idx], "task": sim["task"][idx].astype(float),
+                "p": sim["p"][idx], "theta": sim["theta_ref"][idx]}
+
+    train = block(fit)
+    for key in ("burner", "task", "p", "theta"):
+        train[key] = np.concatenate([train[key], real[key]])
+    train["weight"] = np.concatenate([np.ones(fit.size),
+                                      np.full(len(real["p"]), float(settings["real_weight"]))])
+    counts = {"simulated": int(sim["success"].size), "failed_label_solves":
+              int((~sim["success"]).sum()), "simulated_train": int(fit.size),
+              "simulated_holdout": int(held.size), "real_train": int(len(real["p"]))}
+    return train, block(held), counts

@@ -1,0 +1,108 @@
+"""The randomized simulator of the burner-run approach (Sec. IV-C).
+
+Each sample is a different virtual machine: P-hat's parameters perturbed with normal noise
+(relative standard deviations from the config) plus smooth Coulomb friction, closed by the
+rigs' known PID. Its input is its own burner run; its label is one control step (alpha = 0) on
+its own model, for a task drawn from the task ranges. The default (``approximate``) simulator has
+the approximate model's structure only, no drive lag or delay, no play, no quantization: the
+sim-to-real gap of the paper. ``plant`` fidelity adds those, drawn around configured means.
+
+Sample i uses the stream SeedSequence([simulator.seed, i]), so the set does not depend on how
+it is sharded.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .burner import burner_run
+from .model import ModelParams
+from .ocp import ControlStep
+from .plant import Plant, PlantParams
+from .tasks import Task
+
+PERTURBED = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g", "k_t")
+
+
+def shard_indices(samples: int, shards: int, shard: int) -> np.ndarray:
+    """Sample indices of shard ``shard`` (0-based) of ``shards``."""
+    return np.array_split(np.arange(samples), shards)[shard]
+
+
+def draw_machine(sim: dict, nominal: ModelParams, rng: np.random.Generator) -> ModelParams:
+    """A virtual machine's model: P-hat perturbed with normal noise, plus Coulomb friction."""
+    values = nominal.to_dict()
+    for key in PERTURBED:
+        std = float(sim["relative_std"].get(key, 0.0))
+        values[key] = nominal.to_dict()[key] * max(0.05, 1.0 + std * rng.standard_normal())
+    for key in ("tau_c", "f_c"):
+        values[key] = max(0.0, sim["friction_mean"][key]
+                          + sim["friction_std"][key] * rng.standard_normal())
+    return ModelParams(**values)
+
+
+def draw_task(sim: dict, rng: np.random.Generator) -> Task:
+    """A task from the ranges: x_min uniform, k_left and k_right uniform integers (inclusive)."""
+    r = sim["task_ranges"]
+    x_min = float(rng.uniform(*r["x_min"]))
+    k_left = int(rng.integers(r["k_left"][0], r["k_left"][1] + 1))
+    return Task(x_min, k_left, int(rng.integers(r["k_right"][0], r["k_right"][1] + 1)))
+
+
+def virtual_plant(sim: dict, model: ModelParams, rng: np.random.Generator, tick: float,
+                  substeps: int) -> PlantParams:
+    """The closed-loop machine the burner run is simulated on, at the configured fidelity."""
+    pid = sim["pid"]
+    base = PlantParams(model=model, play=0.0, k_play=1.0, c_play=0.0, T_lag=0.0, delay_ticks=0,
+                       Kp=float(pid["Kp"]), Ki=float(pid["Ki"]), Kd=float(pid["Kd"]), cpr=0)
+    if sim["fidelity"] == "approximate":
+        return base
+    ex = sim["plant_extras"]
+    h = tick / substeps
+    return dataclasses.replace(
+        base,
+        T_lag=max(3 * h, ex["T_lag"][0] + ex["T_lag"][1] * rng.standard_normal()),
+        delay_ticks=int(ex["delay_ticks"]),
+        play=max(0.0, ex["play"][0] + ex["play"][1] * rng.standard_normal()),
+        k_play=float(ex["stiffness"]), c_play=float(ex["damping"]), cpr=int(ex["cpr"]),
+    )
+
+
+def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
+                     default: tuple[np.ndarray, np.ndarray]) -> dict[str, np.ndarray]:
+    """Burner runs, tasks, labels (p, theta_ref), parameters and solve status of the samples.
+
+    ``default`` = (p, theta_ref): the burner run's default parameters (benchmark initialization
+    of the reference task on P-hat). A failed label solve is kept with ``success = False``.
+    """
+    sim = config["simulator"]
+    n = int(config["N"])
+    dt = float(config["dt"])
+    tps = int(config["simulation"]["ticks_per_sample"])
+    substeps = int(config["simulation"]["substeps_per_tick"])
+    nominal = ModelParams.from_dict(config["model"])
+    reference = Task.from_dict(config["example_task"])
+    geometry = (nominal.l1, nominal.l2)
+    out: dict[str, list] = {k: [] for k in ("index", "burner", "task", "p", "theta_ref", "params",
+                                            "success", "status")}
+    for i in indices:
+        rng = np.random.default_rng(np.random.SeedSequence([int(sim["seed"]), int(i)]))
+        model = draw_machine(sim, nominal, rng)
+        task = draw_task(sim, rng)
+        machine = virtual_plant(sim, model, rng, dt / tps, substeps)
+        plant = Plant(machine, n, dt, tps, substeps if machine.play > 0 else 1,
+                      config["simulation"]["reference_hold"], geometry)
+        sol = label_step.solve(task, model)
+        out["index"].append(int(i))
+        out["burner"].append(burner_run(plant, *default, reference))
+        out["task"].append([task.x_min, task.k_left, task.k_right])
+        out["p"].append(sol.p)
+        out["theta_ref"].append(sol.theta_ref)
+        out["params"].append([getattr(model, k) for k in (*PERTURBED, "tau_c", "f_c")])
+        out["success"].append(sol.info.success)
+        out["status"].append(sol.info.status)
+    arrays = {k: np.asarray(v) for k, v in out.items()}
+    arrays["param_names"] = np.array([*PERTURBED, "tau_c", "f_c"])
+    return arrays
