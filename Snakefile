@@ -17,6 +17,7 @@ include: "workflow/rules/solvers.smk"
 include: "workflow/rules/benchmark.smk"
 include: "workflow/rules/direct.smk"
 include: "workflow/rules/burner.smk"
+include: "workflow/rules/hotstart.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -42,7 +42,11 @@ def test_dry_run_plans_one_job_per_pair(tmp_path):
     root = copy_workflow(tmp_path)
     counts = job_counts(snakemake(root, "-n", "--cores", "2").stdout)
     assert counts["benchmark_ilc"] == 72
-    assert counts["build_solver"] == 2 and counts["benchmark_dataset"] == 1
+    assert counts["hotstart_ilc"] == 58 * 3  # direct, burner and the mean baseline
+    assert counts["build_solver"] == 3  # control (RK4 x1 and x2) and correction step
+    assert counts["simulate"] == 4 and counts["predict"] == 3
+    for rule in ("benchmark_dataset", "split", "train_forest", "train_network", "table1"):
+        assert counts[rule] == 1
 
 
 @pytest.fixture(scope="module")
@@ -72,11 +76,39 @@ def test_smoke_study_outputs(smoke):
     keys = [f"sys{s}_task{t:02d}" for s in (1, 2, 3) for t in (1, 2, 3, 4)]
     assert sorted(refs.files) == sorted(keys)
     assert refs["sys1_task02"].shape == (150,)
-    for name in ("fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc"):
+    for name in ("fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc",
+                 "fig7_network", "fig8_hotstart", "network_loss"):
         for ext in ("png", "pdf"):
             assert (smoke / "results" / "figures" / f"{name}.{ext}").stat().st_size > 10_000
     assert list((smoke / "results" / "logs" / "benchmark_ilc").glob("*.log"))
     assert list((smoke / "results" / "benchmarks" / "benchmark_ilc").glob("*.tsv"))
+
+
+def test_smoke_table1_and_diagnostics(smoke):
+    split = json.loads((smoke / "results" / "split.json").read_text())
+    assert len(split["train"]) == 4 and len(split["validation"]) == 8
+    table = pd.read_csv(smoke / "results" / "table1.csv", dtype={"system": str})
+    assert set(table["method"]) == {"direct", "burner", "mean"}
+    assert set(table["metric"]) == {"iterations_saved", "initial_motion"}
+    assert set(table["system"]) == {"1", "2", "3", "average", "pooled"}
+    assert len(table) == 3 * 2 * 5
+    assert np.isfinite(table["value"]).all()
+    assert table.loc[table["system"] == "pooled", "n_pairs"].eq(8).all()
+    assert table.loc[table["system"] == "1", "n_pairs"].eq(4).all()  # system 1 is all validation
+    paper = table[(table["method"] != "mean") & table["system"].isin(["1", "2", "3", "average"])]
+    assert paper["paper"].notna().all()
+    assert "Burner-run" in (smoke / "results" / "table1.md").read_text()
+    diag = pd.read_csv(smoke / "results" / "predictions.csv")
+    assert len(diag) == 3 * 8
+    assert np.isfinite(diag[["p_error", "theta_ref_rmse", "first_max_nu"]].to_numpy()).all()
+    for method in ("direct", "burner", "mean"):
+        runs = sorted((smoke / "results" / "hotstart" / method).glob("sys*/task*.json"))
+        assert len(runs) == 8
+        rec = json.loads(runs[0].read_text())
+        jsonschema.validate(rec, RUN_SCHEMA)
+        assert rec["method"] == method
+    metrics = json.loads((smoke / "results" / "models" / "network.json").read_text())
+    assert metrics["real_train"] == 4 and metrics["simulated_holdout"] == 4
 
 
 def test_rerunning_one_pair_gives_identical_bytes(smoke):

@@ -78,13 +78,52 @@ def benchmark_pair(wildcards):
     return pair_config(config, int(wildcards.system), int(wildcards.task))
 
 
-FIGURES = ["fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc"]
+METHODS = list(config["hotstart"]["methods"])
+VALIDATION = [(d["system"], d["task"]) for d in SPLIT["validation"]]
+
+
+def validation_runs(method):
+    """Run files of the validation pairs, in split order: benchmark or one hot-start method."""
+    if method == "benchmark":
+        return [f"results/benchmark/sys{s}/task{t:02d}.json" for s, t in VALIDATION]
+    return [f"results/hotstart/{method}/sys{s}/task{t:02d}.json" for s, t in VALIDATION]
+
+
+def predict_inputs(wildcards):
+    """What a method's predictions are made from."""
+    if wildcards.method == "direct":
+        return {"model": "results/models/forest.joblib", "code": library("predict", "forest")}
+    if wildcards.method == "burner":
+        return {
+            "model": "results/models/network.pt",
+            "burner": expand("results/burner/sys{system}.csv", system=SYSTEMS),
+            "code": library("predict", "network", "burner_data"),
+        }
+    return {
+        "dataset": "results/benchmark/dataset.csv",
+        "theta_ref": "results/benchmark/theta_ref.npz",
+        "code": library("predict", "training"),
+    }
+
+
+FIGURES = [
+    "fig3_input_parametrization",
+    "fig5_tasks",
+    "fig6_benchmark_ilc",
+    "fig7_network",
+    "fig8_hotstart",
+    "network_loss",
+]
 
 
 def final_outputs():
-    """Everything the study produces so far."""
+    """Everything the study produces: Table I, the diagnostics and every figure."""
     return [
         "results/benchmark/dataset.csv",
         "results/benchmark/theta_ref.npz",
+        "results/split.json",
+        "results/table1.csv",
+        "results/table1.md",
+        "results/predictions.csv",
         *expand("results/figures/{name}.{ext}", name=FIGURES, ext=["png", "pdf"]),
     ]

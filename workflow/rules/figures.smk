@@ -77,3 +77,59 @@ rule fig6_benchmark_ilc:
         STUDY_ENV
     script:
         "../scripts/figure.py"
+
+
+rule fig7_network:
+    """Fig. 7: the network's architecture, read from the saved weights."""
+    input:
+        model="results/models/network.pt",
+        code=library("figures"),
+    output:
+        png=report(
+            "results/figures/fig7_network.png", caption="../report/fig7.rst", category="Figures"
+        ),
+        pdf="results/figures/fig7_network.pdf",
+    params:
+        figure="fig7",
+    log:
+        "results/logs/fig7_network.log",
+    benchmark:
+        "results/benchmarks/fig7_network.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/figure.py"
+
+
+rule fig8_hotstart:
+    """Fig. 8: benchmark and hot starts on the example task of the example system."""
+    input:
+        run=example_run,
+        hotstart=expand(
+            "results/hotstart/{method}/sys{system}/task{task}.json",
+            method=["direct", "burner"],
+            system=EXAMPLE_SYSTEM,
+            task=EXAMPLE_TASK,
+        ),
+        code=library("figures", "tasks"),
+    output:
+        png=report(
+            "results/figures/fig8_hotstart.png", caption="../report/fig8.rst", category="Figures"
+        ),
+        pdf="results/figures/fig8_hotstart.pdf",
+    params:
+        figure="fig8",
+    log:
+        "results/logs/fig8_hotstart.log",
+    benchmark:
+        "results/benchmarks/fig8_hotstart.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/figure.py"

@@ -1,4 +1,4 @@
-"""Rules fig3_input_parametrization, fig5_tasks, fig6_benchmark_ilc: one figure, PNG and PDF."""
+"""Rules fig3_input_parametrization ... fig8_hotstart: one figure, as PNG and PDF."""
 
 from hotstart.runtime import limit_threads, redirect_log
 
@@ -9,9 +9,19 @@ from hotstart import figures  # noqa: E402
 from hotstart.runfile import load  # noqa: E402
 from hotstart.tasks import tasks_from_config  # noqa: E402
 
-params = snakemake.params  # noqa: F821
-record = load(snakemake.input.run)  # noqa: F821
-if params.figure == "fig3":
+params, inp = snakemake.params, snakemake.input  # noqa: F821
+if params.figure == "fig7":
+    import torch
+
+    fig = figures.network_architecture(torch.load(inp.model, weights_only=True)["state_dict"])
+    figures.save_figure(fig, snakemake.output.png, snakemake.output.pdf)  # noqa: F821
+    raise SystemExit(0)
+record = load(inp.run)
+if params.figure == "fig8":
+    runs = {"benchmark": record}
+    runs.update({load(p)["method"]: load(p) for p in inp.hotstart})
+    fig = figures.hotstart_comparison(runs)
+elif params.figure == "fig3":
     fig = figures.input_parametrization(record)
 elif params.figure == "fig5":
     fig = figures.tasks_figure(tasks_from_config({"tasks": params.tasks}), int(params.N), record)

@@ -149,3 +149,84 @@ def loss_curves(curves, metrics: dict) -> plt.Figure:
                  f"{metrics['real_train']} real pairs")
     ax.legend(fontsize=7)
     return fig
+
+
+def _box(ax, x, y, text, color="#dde8f5", w=1.5, h=0.55):
+    ax.add_patch(plt.Rectangle((x - w / 2, y - h / 2), w, h, facecolor=color, edgecolor="k"))
+    ax.text(x, y, text, ha="center", va="center", fontsize=7.5)
+
+
+def _arrow(ax, a, b, label=None):
+    ax.annotate("", xy=b, xytext=a, arrowprops={"arrowstyle": "->", "lw": 1})
+    if label:
+        ax.text((a[0] + b[0]) / 2, (a[1] + b[1]) / 2 + 0.12, label, ha="center", fontsize=7,
+                color="0.3")
+
+
+def network_architecture(state_dict: dict) -> plt.Figure:
+    """Fig. 7: the two-legged network, every width read from the saved weights."""
+    def shape(name):
+        return tuple(state_dict[f"{name}.weight"].shape)  # (out, in)
+
+    b1, b2 = shape("burner_leg.0"), shape("burner_leg.2")
+    t1, ph = shape("trunk.0"), shape("p_head")
+    h1, h2 = shape("theta_head.0"), shape("theta_head.2")
+    n_task = t1[1] - b2[0]
+    fig, ax = plt.subplots(figsize=(10, 3.6))
+    ax.set_xlim(-0.5, 12.4)
+    ax.set_ylim(-0.3, 3.3)
+    ax.axis("off")
+    _box(ax, 0.5, 2.5, f"burner run\nx_slider ({b1[1]})", "#f5e6c8")
+    _box(ax, 2.5, 2.5, f"linear + sigmoid\n{b1[0]}")
+    _box(ax, 4.5, 2.5, f"linear + sigmoid\n{b2[0]}")
+    _box(ax, 0.5, 0.8, f"task ({n_task})\nx_min, k_left, k_right", "#f5e6c8", w=1.7)
+    _box(ax, 6.3, 1.65, f"concatenate\n{t1[1]}", "#eeeeee", w=1.2)
+    _box(ax, 8.0, 1.65, f"linear + sigmoid\n{t1[0]}")
+    _box(ax, 10.3, 2.6, f"p ({ph[0]})\nlinear", "#d5f0d5")
+    _box(ax, 9.4, 0.55, f"linear + sigmoid\n{h1[0]} (bottleneck)", w=1.7)
+    _box(ax, 11.55, 0.55, f"theta_ref ({h2[0]})\nlinear", "#d5f0d5", w=1.5)
+    _arrow(ax, (1.25, 2.5), (1.75, 2.5), f"/{b1[1]}")
+    _arrow(ax, (3.25, 2.5), (3.75, 2.5), f"/{b1[0]}")
+    _arrow(ax, (5.25, 2.5), (6.0, 1.95), f"/{b2[0]}")
+    _arrow(ax, (1.35, 0.8), (6.0, 1.4), f"/{n_task}")
+    _arrow(ax, (6.9, 1.65), (7.25, 1.65), f"/{t1[1]}")
+    _arrow(ax, (8.75, 1.9), (9.55, 2.5), f"/{t1[0]}")
+    _arrow(ax, (8.6, 1.35), (9.0, 0.85), f"/{t1[0]}")
+    _arrow(ax, (10.25, 0.55), (10.8, 0.55), f"/{h1[0]}")
+    n_weights = sum(int(np.prod(v.shape)) for v in state_dict.values())
+    ax.set_title(f"Burner-run network (read from network.pt): two legs, {n_weights} weights",
+                 fontsize=9)
+    return fig
+
+
+def hotstart_comparison(runs: dict[str, dict]) -> plt.Figure:
+    """Fig. 8: first-iteration torque and slider displacement, J over the iterations."""
+    first = next(iter(runs.values()))
+    n = first["N"]
+    task = Task(first["x_min"], first["k_left"], first["k_right"])
+    k = np.arange(1, n + 1)
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+    for i, (name, rec) in enumerate(runs.items()):
+        c = f"C{i}"
+        conv = rec["iterations_to_converge"]
+        label = f"{name} (converged at {conv})" if conv else f"{name} (not converged)"
+        axes[0].plot(k, rec["tau"][0], color=c, label=name)
+        axes[1].plot(k, np.asarray(rec["x_slider"][0]) * 1e3, color=c, label=name)
+        axes[2].plot(np.arange(1, rec["n_iterations"] + 1), rec["J"], "o-", color=c, ms=4,
+                     label=label)
+    _constraint_markers(axes[1], task, n, color="C3", label="constraints")
+    axes[0].set_xlabel("sample k")
+    axes[0].set_ylabel(r"$\tau_1$ [N m]")
+    axes[0].set_title("Torque, first iteration")
+    axes[1].set_xlabel("sample k")
+    axes[1].set_ylabel(r"$x_{slider,1}$ [mm]")
+    axes[1].set_title("Slider displacement, first iteration")
+    axes[2].set_xlabel("iteration")
+    axes[2].set_ylabel(r"$\mathcal{J}$")
+    axes[2].set_title("Cost over the iterations")
+    for ax in axes:
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Benchmark and hot starts, system {first['system']}, task {first['task']:02d} "
+                 f"(x_min = {task.x_min}, k_left = {task.k_left}, k_right = {task.k_right})")
+    fig.tight_layout()
+    return fig

@@ -169,7 +169,7 @@ def train_network(train: dict[str, np.ndarray], holdout: dict[str, np.ndarray], 
             loss.backward()
             opt.step()
             w = float(blocks[4][idx].sum())
-            total += float(loss) * w
+            total += loss.item() * w
             weight += w
         model.eval()
         with torch.no_grad():

@@ -69,3 +69,12 @@ def initial_motion(record: dict) -> float:
     if not xs:
         return float("nan")
     return float(np.linalg.norm(np.asarray(xs[0]) - np.asarray(xs[-1])))
+
+
+def prediction_for(document: dict, system: int, task: int) -> tuple[np.ndarray, np.ndarray]:
+    """(p, theta_ref) of one pair; KeyError naming it if the document has none."""
+    for entry in document["pairs"]:
+        if entry["system"] == system and entry["task"] == task:
+            return np.asarray(entry["p"]), np.asarray(entry["theta_ref"])
+    raise KeyError(f"{document['method']} predictions: no pair system {system} task {task:02d} "
+                   "(is it a validation pair?)")

@@ -1,0 +1,94 @@
+rule predict:
+    """One method's hot-start p and theta_ref for every validation pair (no torch in ILC jobs)."""
+    input:
+        unpack(predict_inputs),
+    output:
+        "results/predictions/{method}.json",
+    params:
+        split=SPLIT,
+        tasks=config["tasks"],
+        systems=SYSTEMS,
+    log:
+        "results/logs/predict/{method}.log",
+    benchmark:
+        "results/benchmarks/predict/{method}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/predict.py"
+
+
+rule hotstart_ilc:
+    """The ILC run of one validation pair hot-started by one method (Sec. IV, V)."""
+    input:
+        predictions="results/predictions/{method}.json",
+        **ILC_SOLVERS,
+        code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
+    output:
+        "results/hotstart/{method}/sys{system}/task{task}.json",
+    params:
+        pair=benchmark_pair,
+    log:
+        "results/logs/hotstart_ilc/{method}_sys{system}_task{task}.log",
+    benchmark:
+        "results/benchmarks/hotstart_ilc/{method}_sys{system}_task{task}.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/hotstart_ilc.py"
+
+
+rule table1:
+    """Table I: iterations saved and initial-motion improvement per method and system."""
+    input:
+        benchmark=validation_runs("benchmark"),
+        hotstart=[run for m in METHODS for run in validation_runs(m)],
+        code=library("table1", "runfile"),
+    output:
+        csv=report("results/table1.csv", caption="../report/table1.rst", category="Table I"),
+        md="results/table1.md",
+    params:
+        split=SPLIT,
+        methods=METHODS,
+    log:
+        "results/logs/table1.log",
+    benchmark:
+        "results/benchmarks/table1.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/table1.py"
+
+
+rule diagnostics:
+    """Prediction errors next to first-iteration violation and iterations, per method and pair."""
+    input:
+        predictions=expand("results/predictions/{method}.json", method=METHODS),
+        benchmark=validation_runs("benchmark"),
+        hotstart=[run for m in METHODS for run in validation_runs(m)],
+        code=library("diagnostics", "table1", "runfile"),
+    output:
+        report("results/predictions.csv", caption="../report/predictions.rst", category="Table I"),
+    params:
+        split=SPLIT,
+        methods=METHODS,
+    log:
+        "results/logs/diagnostics.log",
+    benchmark:
+        "results/benchmarks/diagnostics.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/diagnostics.py"

@@ -1,0 +1,46 @@
+"""Hot-start predictions (p, theta_ref) for validation pairs, one document per method.
+
+Only rule predict imports this (and so torch and scikit-learn); ILC jobs read the documents with
+``runfile.prediction_for``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .forest import DirectModel, forest_inputs
+from .network import TrainedNetwork
+
+TASK_KEYS = ("x_min", "k_left", "k_right")
+
+
+def _document(method: str, pairs: list[tuple[int, int]], p: np.ndarray,
+              theta: np.ndarray) -> dict:
+    return {"method": method, "pairs": [
+        {"system": int(s), "task": int(t), "p": [float(v) for v in p[i]],
+         "theta_ref": [float(v) for v in theta[i]]}
+        for i, (s, t) in enumerate(pairs)]}
+
+
+def predict_direct(model: DirectModel, pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
+    """Forest 1 on [x_min, k_left, k_right, s], forest 2 on forest 1's p."""
+    x = forest_inputs([tasks[t - 1] for _, t in pairs], [s for s, _ in pairs])
+    p, theta = model.predict(x)
+    return _document("direct", pairs, p, theta)
+
+
+def predict_burner(net: TrainedNetwork, burners: dict[int, np.ndarray],
+                   pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
+    """The network on each machine's known burner run and the task parameters."""
+    burner = np.array([burners[s] for s, _ in pairs])
+    task = np.array([[tasks[t - 1][k] for k in TASK_KEYS] for _, t in pairs], dtype=float)
+    p, theta = net.predict(burner, task)
+    return _document("burner", pairs, p, theta)
+
+
+def predict_mean(p_train: np.ndarray, theta_train: np.ndarray,
+                 pairs: list[tuple[int, int]]) -> dict:
+    """The baseline: the training pairs' mean p and theta_ref for every pair."""
+    k = len(pairs)
+    return _document("mean", pairs, np.tile(p_train.mean(axis=0), (k, 1)),
+                     np.tile(theta_train.mean(axis=0), (k, 1)))

@@ -1,0 +1,99 @@
+"""Table I (Sec. V): iterations saved and initial-motion improvement of each hot-start method.
+
+Per system s and method m, over the validation pairs P_s of s:
+    iterations saved = 1 - sum_{P_s} it_m / sum_{P_s} it_benchmark
+    initial motion   = 1 - sum_{P_s} d_m  / sum_{P_s} d_benchmark
+with it the iterations to converge (budget + 1 for a run that did not converge) and
+d = ||x_slider,1 - x_slider,last||_2 of each run against its own last iteration. "average" is the
+mean of the system values (the paper's Avg. column); "pooled" applies the formulas over all
+validation pairs at once. Values in percent.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .runfile import initial_motion
+
+PAPER = {  # Table I of the paper, percent: (sys 1, sys 2, sys 3, avg)
+    ("direct", "iterations_saved"): (25, 2, 37, 21),
+    ("direct", "initial_motion"): (53, 43, 61, 52),
+    ("burner", "iterations_saved"): (42, 26, 64, 44),
+    ("burner", "initial_motion"): (62, 68, 75, 68),
+}
+METRICS = ("iterations_saved", "initial_motion")
+
+
+def iterations(record: dict) -> int:
+    """Iterations to converge, budget + 1 when the run did not converge."""
+    it = record["iterations_to_converge"]
+    return int(it) if it is not None else int(record["budget"]) + 1
+
+
+def _saved(hot: list[dict], bench: list[dict]) -> dict[str, float]:
+    it_h = sum(iterations(r) for r in hot)
+    it_b = sum(iterations(r) for r in bench)
+    d_h = sum(initial_motion(r) for r in hot)
+    d_b = sum(initial_motion(r) for r in bench)
+    return {"iterations_saved": 100 * (1 - it_h / it_b), "initial_motion": 100 * (1 - d_h / d_b)}
+
+
+def table1(benchmark: dict[tuple[int, int], dict],
+           hot: dict[str, dict[tuple[int, int], dict]]) -> pd.DataFrame:
+    """Tidy Table I: one row per method x metric x system (1, 2, 3, average, pooled).
+
+    ``benchmark`` maps (system, task) to benchmark run records; ``hot`` maps a method to its
+    hot-started run records over the validation pairs.
+    """
+    rows = []
+    for method, runs in hot.items():
+        pairs = sorted(runs)
+        systems = sorted({s for s, _ in pairs})
+        per_system = {}
+        for s in systems:
+            mine = [p for p in pairs if p[0] == s]
+            per_system[s] = (_saved([runs[p] for p in mine], [benchmark[p] for p in mine]), mine)
+        pooled = _saved([runs[p] for p in pairs], [benchmark[p] for p in pairs])
+        for metric in METRICS:
+            paper = PAPER.get((method, metric))
+            for i, s in enumerate(systems):
+                values, mine = per_system[s]
+                rows.append({"method": method, "metric": metric, "system": str(s),
+                             "value": values[metric],
+                             "paper": float(paper[i]) if paper and i < 3 else np.nan,
+                             "n_pairs": len(mine),
+                             "n_not_converged": sum(not runs[p]["converged"] for p in mine)})
+            rows.append({"method": method, "metric": metric, "system": "average",
+                         "value": float(np.mean([per_system[s][0][metric] for s in systems])),
+                         "paper": float(paper[3]) if paper else np.nan, "n_pairs": len(pairs),
+                         "n_not_converged": sum(not runs[p]["converged"] for p in pairs)})
+            rows.append({"method": method, "metric": metric, "system": "pooled",
+                         "value": pooled[metric], "paper": np.nan, "n_pairs": len(pairs),
+                         "n_not_converged": sum(not runs[p]["converged"] for p in pairs)})
+    return pd.DataFrame(rows, columns=["method", "metric", "system", "value", "paper", "n_pairs",
+                                       "n_not_converged"])
+
+
+def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
+    """Table I as the paper lays it out, ours beside the paper's in each cell."""
+    names = {"direct": "Direct", "burner": "Burner-run", "mean": "Mean (baseline)"}
+    labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
+    cols = list(table["system"].unique())
+    head = ["", *[f"Sys. {c}" if c.isdigit() else c.capitalize() for c in cols]]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for (method, metric), block in table.groupby(["method", "metric"], sort=False):
+        cells = []
+        for c in cols:
+            row = block[block["system"] == c].iloc[0]
+            paper = "" if np.isnan(row["paper"]) else f" ({row['paper']:.0f}%)"
+            cells.append(f"{row['value']:.0f}%{paper}")
+        name = f"{names.get(method, method)}: {labels[metric]}"
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    counts = [f"{names.get(m, m)} {int(b[b['system'] == 'pooled']['n_not_converged'].iloc[0])}"
+              for m, b in table.groupby("method", sort=False)]
+    lines.append("")
+    lines.append("Ours, with the paper's value in brackets. Not converged within the budget "
+                 f"(counted as budget + 1): {', '.join(counts)}; benchmark "
+                 f"{benchmark_not_converged} (validation pairs).")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,22 @@
+"""Rule table1: Table I from the benchmark and hot-started run files of the validation pairs."""
+
+from hotstart.runtime import limit_threads, redirect_log
+
+redirect_log(snakemake.log[0])  # noqa: F821
+limit_threads(snakemake.threads)  # noqa: F821
+
+from hotstart.runfile import load  # noqa: E402
+from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.table1 import markdown, table1  # noqa: E402
+
+inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
+benchmark = {pair: load(path) for pair, path in zip(pairs, inp.benchmark, strict=True)}
+hot = {}
+for method in params.methods:
+    paths = [p for p in inp.hotstart if f"/hotstart/{method}/" in p]
+    hot[method] = {pair: load(path) for pair, path in zip(pairs, paths, strict=True)}
+table = table1(benchmark, hot)
+write_atomic(out.csv, table.to_csv(index=False, float_format="%.4g"))
+n_bench = sum(not r["converged"] for r in benchmark.values())
+write_atomic(out.md, markdown(table, n_bench))
