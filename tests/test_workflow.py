@@ -114,7 +114,6 @@ def test_smoke_table1_and_diagnostics(smoke):
 def test_rerunning_one_pair_gives_identical_bytes(smoke):
     target = "results/benchmark/sys2/task03.json"
     before = (smoke / target).read_bytes()
-    out = snakemake(smoke, "--cores", "1", "--configfile", "config/smoke.yaml",
-                    "--forcerun", "benchmark_ilc", target)
-    assert "benchmark_ilc" in out.stdout + out.stderr
+    out = snakemake(smoke, "--cores", "1", "--configfile", "config/smoke.yaml", "--force", target)
+    assert job_counts(out.stdout + out.stderr) == {"benchmark_ilc": 1, "total": 1}
     assert (smoke / target).read_bytes() == before

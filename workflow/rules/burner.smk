@@ -79,3 +79,34 @@ rule train_network:
         STUDY_ENV
     script:
         "../scripts/train_network.py"
+
+
+rule learning_curve:
+    """Held-out loss against the size of the simulated set (not in `all`: it chose its size)."""
+    input:
+        simulated=simulated_shards,
+        burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
+        dataset="results/benchmark/dataset.csv",
+        theta_ref="results/benchmark/theta_ref.npz",
+        code=library("network", "burner_data", "training", "figures"),
+    output:
+        csv="results/models/learning_curve.csv",
+        png="results/figures/learning_curve.png",
+    params:
+        split=SPLIT,
+        tasks=config["tasks"],
+        systems=SYSTEMS,
+        network=config["network"],
+        N=config["N"],
+        fractions=[0.0625, 0.125, 0.25, 0.5, 1.0],
+    log:
+        "results/logs/learning_curve.log",
+    benchmark:
+        "results/benchmarks/learning_curve.tsv"
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+    conda:
+        STUDY_ENV
+    script:
+        "../scripts/learning_curve.py"

@@ -13,22 +13,15 @@ import pandas as pd  # noqa: E402
 import torch  # noqa: E402
 
 from hotstart import figures  # noqa: E402
-from hotstart.burner_data import load_burner_runs, load_shards, training_sets  # noqa: E402
+from hotstart.burner_data import network_datasets  # noqa: E402
 from hotstart.network import train_network  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.training import converged_targets  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 settings = {**params.network, "threads": snakemake.threads}  # noqa: F821
-pairs = [(d["system"], d["task"]) for d in params.split["train"]]
-burners = load_burner_runs(dict(zip(params.systems, inp.burner, strict=True)))
-p, theta = converged_targets(pd.read_csv(inp.dataset), np.load(inp.theta_ref), pairs)
-real = {"burner": np.array([burners[s] for s, _ in pairs]),
-        "task": np.array([[params.tasks[t - 1][k] for k in ("x_min", "k_left", "k_right")]
-                          for _, t in pairs], dtype=float),
-        "p": p, "theta": theta}
-sim = load_shards(list(inp.simulated))
-train, holdout, counts = training_sets(sim, real, settings)
+real, train, holdout, counts = network_datasets(
+    list(inp.simulated), list(inp.burner), params.systems, params.split, params.tasks,
+    inp.dataset, inp.theta_ref, settings)
 net = train_network(train, holdout, settings, n=int(params.N))
 
 rng = np.random.default_rng(np.random.SeedSequence([int(settings["seed"]), 2]))

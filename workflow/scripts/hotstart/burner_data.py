@@ -53,3 +53,37 @@ def training_sets(sim: dict[str, np.ndarray], real: dict[str, np.ndarray], setti
               int((~sim["success"]).sum()), "simulated_train": int(fit.size),
               "simulated_holdout": int(held.size), "real_train": int(len(real["p"]))}
     return train, block(held), counts
+
+
+def subsample(train: dict, n_real: int, keep: int, seed: int) -> dict:
+    """The first ``keep`` simulated samples of a seeded shuffle of ``train``, plus its real pairs.
+
+    The real pairs sit at the end of ``train`` (see :func:`training_sets`).
+    """
+    n_sim = len(train["p"]) - n_real
+    order = np.random.default_rng(np.random.SeedSequence([seed, 3])).permutation(n_sim)
+    idx = np.concatenate([np.sort(order[:keep]), np.arange(n_sim, n_sim + n_real)])
+    return {k: v[idx] for k, v in train.items()}
+
+
+def real_training_pairs(pairs: list[tuple[int, int]], burners: dict[int, np.ndarray],
+                        tasks: list[dict], table: pd.DataFrame, refs) -> dict[str, np.ndarray]:
+    """The real training pairs: their machine's burner run, task, converged p and theta_ref."""
+    from .training import converged_targets
+
+    p, theta = converged_targets(table, refs, pairs)
+    return {"burner": np.array([burners[s] for s, _ in pairs]),
+            "task": np.array([[tasks[t - 1][k] for k in ("x_min", "k_left", "k_right")]
+                              for _, t in pairs], dtype=float),
+            "p": p, "theta": theta}
+
+
+def network_datasets(simulated: list[str], burner: list[str], systems: list[int], split: dict,
+                     tasks: list[dict], dataset: str, theta_ref: str, settings: dict
+                     ) -> tuple[dict, dict, dict, dict]:
+    """(real, train, holdout, counts) of the network from the workflow's files."""
+    pairs = [(d["system"], d["task"]) for d in split["train"]]
+    burners = load_burner_runs(dict(zip(systems, burner, strict=True)))
+    real = real_training_pairs(pairs, burners, tasks, pd.read_csv(dataset), np.load(theta_ref))
+    train, holdout, counts = training_sets(load_shards(simulated), real, settings)
+    return real, train, holdout, counts

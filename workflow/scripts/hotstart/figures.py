@@ -230,3 +230,16 @@ def hotstart_comparison(runs: dict[str, dict]) -> plt.Figure:
                  f"(x_min = {task.x_min}, k_left = {task.k_left}, k_right = {task.k_right})")
     fig.tight_layout()
     return fig
+
+
+def learning_curve(table) -> plt.Figure:
+    """Held-out loss of the network against the number of simulated training samples."""
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    ax.loglog(table["simulated_train"], table["holdout_loss"], "o-", label="held-out simulated")
+    ax.loglog(table["simulated_train"], table["real_train_loss"], "s--",
+              label="real training pairs")
+    ax.set_xlabel("simulated training samples")
+    ax.set_ylabel("loss after training")
+    ax.set_title("Learning curve of the burner-run network")
+    ax.legend(fontsize=7)
+    return fig
