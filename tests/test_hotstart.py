@@ -146,7 +146,7 @@ def _record(system, task, iterations_to_converge, motion, budget=10):
     x_first[0] = motion
     return {"system": system, "task": task, "iterations_to_converge": iterations_to_converge,
             "converged": iterations_to_converge is not None, "budget": budget,
-            "x_slider": [list(x_first), list(x_last)]}
+            "n_iterations": budget, "x_slider": [list(x_first), list(x_last)]}
 
 
 def test_table1_formulas_on_hand_made_runs():
@@ -154,7 +154,7 @@ def test_table1_formulas_on_hand_made_runs():
              (2, 1): _record(2, 1, 5, 1.0), (2, 2): _record(2, 2, None, 3.0)}
     hot = {(1, 1): _record(1, 1, 2, 1.0), (1, 2): _record(1, 2, 3, 1.0),
            (2, 1): _record(2, 1, None, 0.5), (2, 2): _record(2, 2, 5, 3.0)}
-    assert iterations(bench[(2, 2)]) == 11
+    assert iterations(bench[(2, 2)]) == 11  # budget + 1
     t = table1(bench, {"burner": hot}).set_index(["metric", "system"])
     it = t.loc["iterations_saved", "value"]
     assert it["1"] == pytest.approx(100 * (1 - 5 / 10))
@@ -182,3 +182,24 @@ def test_smoke_config_keeps_the_papers_split_shape():
     assert len(train) == 4 and {s for s, _ in train} == {2, 3} and len(validation) == 8
 
 
+
+
+def test_table1_measures_a_cut_short_run_against_its_benchmark():
+    from hotstart.table1 import motion
+
+    bench = _record(1, 1, 4, 2.0, budget=2)
+    short = _record(1, 1, None, 1.0, budget=2)
+    short["n_iterations"] = 1
+    short["x_slider"] = short["x_slider"][:1]
+    bench["x_slider"][-1][0] = 0.5
+    assert motion(short, bench) == pytest.approx(0.5)  # against the benchmark's last, not 0
+    empty = {**short, "n_iterations": 0, "x_slider": []}
+    assert np.isnan(motion(empty, bench))
+
+
+def test_table1_paper_values_follow_the_system_ids():
+    bench = {(3, 1): _record(3, 1, 4, 2.0), (1, 1): _record(1, 1, 4, 2.0)}
+    hot = {(3, 1): _record(3, 1, 2, 1.0), (1, 1): _record(1, 1, 2, 1.0)}
+    t = table1(bench, {"direct": hot}).set_index(["metric", "system"])
+    assert t.loc[("iterations_saved", "3"), "paper"] == 37
+    assert t.loc[("iterations_saved", "1"), "paper"] == 25

@@ -99,7 +99,8 @@ def test_smoke_table1_and_diagnostics(smoke):
     assert paper["paper"].notna().all()
     assert "Burner-run" in (smoke / "results" / "table1.md").read_text()
     diag = pd.read_csv(smoke / "results" / "predictions.csv")
-    assert len(diag) == 3 * 8
+    assert len(diag) == 4 * 8  # the benchmark initialization and the three methods
+    assert set(diag["method"]) == {"benchmark", "direct", "burner", "mean"}
     assert np.isfinite(diag[["p_error", "theta_ref_rmse", "first_max_nu"]].to_numpy()).all()
     for method in ("direct", "burner", "mean"):
         runs = sorted((smoke / "results" / "hotstart" / method).glob("sys*/task*.json"))

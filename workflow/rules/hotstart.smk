@@ -75,6 +75,7 @@ rule diagnostics:
         predictions=expand("results/predictions/{method}.json", method=METHODS),
         benchmark=validation_runs("benchmark"),
         hotstart=[run for m in METHODS for run in validation_runs(m)],
+        dataset="results/benchmark/dataset.csv",
         code=library("diagnostics", "table1", "runfile"),
     output:
         report("results/predictions.csv", caption="../report/predictions.rst", category="Table I"),

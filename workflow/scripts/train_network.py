@@ -13,7 +13,7 @@ import pandas as pd  # noqa: E402
 import torch  # noqa: E402
 
 from hotstart import figures  # noqa: E402
-from hotstart.burner_data import network_datasets  # noqa: E402
+from hotstart.burner_data import burner_gap, load_burner_runs, network_datasets  # noqa: E402
 from hotstart.network import train_network  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
 
@@ -34,6 +34,8 @@ metrics = {
     "real_train_loss": net.loss(real["burner"], real["task"], real["p"], real["theta"]),
     "train_loss": net.curves["train_loss"][-1],
     "architecture": net.architecture,
+    "burner_runs": burner_gap(load_burner_runs(dict(zip(params.systems, inp.burner, strict=True))),
+                              train["burner"][: counts["simulated_train"]]),
 }
 buf = io.BytesIO()
 torch.save(net.state(), buf)

@@ -87,3 +87,17 @@ def network_datasets(simulated: list[str], burner: list[str], systems: list[int]
     real = real_training_pairs(pairs, burners, tasks, pd.read_csv(dataset), np.load(theta_ref))
     train, holdout, counts = training_sets(load_shards(simulated), real, settings)
     return real, train, holdout, counts
+
+
+def burner_gap(real: dict[int, np.ndarray], simulated: np.ndarray) -> dict:
+    """How far each real burner run lies from the simulated ones (L2 to the nearest), next to
+    the median nearest-neighbour distance among the simulated runs themselves."""
+    sim = np.asarray(simulated, dtype=float)
+    sq = (sim**2).sum(axis=1)
+    gram = sq[:, None] + sq[None, :] - 2 * sim @ sim.T
+    np.fill_diagonal(gram, np.inf)
+    within = np.sqrt(np.maximum(gram.min(axis=1), 0.0))
+    return {"real_to_nearest_simulated": {str(s): float(np.linalg.norm(sim - run, axis=1).min())
+                                          for s, run in sorted(real.items())},
+            "simulated_to_nearest_simulated_median": float(np.median(within)),
+            "simulated_to_nearest_simulated_max": float(within.max())}

@@ -9,11 +9,30 @@ from .runfile import initial_motion
 from .table1 import iterations
 
 
+def benchmark_predictions(benchmark: dict[tuple[int, int], dict]) -> dict:
+    """The benchmark initialization (iteration 1's p and theta_ref) as a predictions document."""
+    return {"method": "benchmark", "pairs": [
+        {"system": s, "task": t, "p": rec["p"][0], "theta_ref": rec["theta_ref"][0]}
+        for (s, t), rec in sorted(benchmark.items())]}
+
+
+def _relative_spread(p: np.ndarray, others: list[np.ndarray]) -> float:
+    """Largest ||p_other - p|| / ||p|| over ``others`` (NaN if there are none)."""
+    if not others:
+        return float("nan")
+    return float(max(np.linalg.norm(o - p) for o in others) / np.linalg.norm(p))
+
+
 def prediction_rows(predictions: dict, hot: dict[tuple[int, int], dict],
-                    benchmark: dict[tuple[int, int], dict]) -> list[dict]:
+                    benchmark: dict[tuple[int, int], dict],
+                    converged_p: dict[tuple[int, int], np.ndarray] | None = None) -> list[dict]:
     """One row per validation pair of one method (``predictions`` is its predict document).
 
-    Errors are against the benchmark's last iteration (its converged p and theta_ref).
+    Errors are against the benchmark's last iteration (its converged p and theta_ref). For the
+    burner-run method, ``p_change_other_burner`` is the largest relative change of the predicted
+    p when another machine's burner run replaces the pair's own, next to ``p_spread_other_systems``,
+    how much the converged p of the same task really differs between the machines
+    (``converged_p``: the benchmark's last p of every pair).
     """
     rows = []
     for entry in predictions["pairs"]:
@@ -21,7 +40,12 @@ def prediction_rows(predictions: dict, hot: dict[tuple[int, int], dict],
         bench, run = benchmark[pair], hot[pair]
         p_true = np.asarray(bench["p"][-1])
         theta_true = np.asarray(bench["theta_ref"][-1])
-        p_err = np.asarray(entry["p"]) - p_true
+        p_hat = np.asarray(entry["p"])
+        p_err = p_hat - p_true
+        swapped = [np.asarray(v) for s, v in entry.get("p_with_burner_of", {}).items()
+                   if int(s) != pair[0]]
+        spread = [np.asarray(p) for (s, t), p in (converged_p or {}).items()
+                  if t == pair[1] and s != pair[0]]
         rows.append({
             "method": predictions["method"], "system": pair[0], "task": pair[1],
             "p_error": float(np.linalg.norm(p_err)),
@@ -34,6 +58,8 @@ def prediction_rows(predictions: dict, hot: dict[tuple[int, int], dict],
             "converged": bool(run["converged"]),
             "initial_motion": initial_motion(run),
             "benchmark_initial_motion": initial_motion(bench),
+            "p_change_other_burner": _relative_spread(p_hat, swapped),
+            "p_spread_other_systems": _relative_spread(p_true, spread),
         })
     return rows
 

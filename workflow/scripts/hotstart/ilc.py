@@ -131,6 +131,7 @@ def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
         p, theta_ref, warm = sol.p, sol.theta_ref, sol.w
     else:
         p, theta_ref = np.asarray(init[0], dtype=float), np.asarray(init[1], dtype=float)
+        warm = control.warm_start(task, p, theta_ref)  # as the benchmark warm-starts from its own
     sigma = (settings.sigma_theta, settings.sigma_alpha, settings.sigma_dalpha)
     for i in range(1, settings.iterations + 1):
         if i > 1:

@@ -156,6 +156,11 @@ class ControlStep:
         u = interpolation_matrix(task, self.n) @ p
         return np.concatenate([states.T.ravel(), p, u])
 
+    def warm_start(self, task: Task, p: np.ndarray, theta: np.ndarray) -> np.ndarray:
+        """An initial guess from a known (p, theta) trajectory, e.g. a hot start's prediction."""
+        omega = np.gradient(np.asarray(theta, dtype=float), self.dt)
+        return self._pack(np.vstack([theta, omega]), np.asarray(p, dtype=float), task)
+
     def solve(self, task: Task, params: ModelParams, alpha: np.ndarray | None = None,
               warm: np.ndarray | None = None) -> ControlSolution:
         """Optimal p and theta_ref for ``task`` on the model corrected by ``alpha``."""

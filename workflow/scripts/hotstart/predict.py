@@ -31,11 +31,20 @@ def predict_direct(model: DirectModel, pairs: list[tuple[int, int]], tasks: list
 
 def predict_burner(net: TrainedNetwork, burners: dict[int, np.ndarray],
                    pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
-    """The network on each machine's known burner run and the task parameters."""
+    """The network on each machine's known burner run and the task parameters.
+
+    Each pair also gets ``p_with_burner_of``: the p predicted with every known machine's burner
+    run in place of its own, which shows how much the prediction depends on the burner run.
+    """
     burner = np.array([burners[s] for s, _ in pairs])
     task = np.array([[tasks[t - 1][k] for k in TASK_KEYS] for _, t in pairs], dtype=float)
     p, theta = net.predict(burner, task)
-    return _document("burner", pairs, p, theta)
+    doc = _document("burner", pairs, p, theta)
+    for s_other, run in burners.items():
+        p_other, _ = net.predict(np.tile(run, (len(pairs), 1)), task)
+        for entry, row in zip(doc["pairs"], p_other, strict=True):
+            entry.setdefault("p_with_burner_of", {})[str(s_other)] = [float(v) for v in row]
+    return doc
 
 
 def predict_mean(p_train: np.ndarray, theta_train: np.ndarray,

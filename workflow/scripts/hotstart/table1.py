@@ -4,7 +4,8 @@ Per system s and method m, over the validation pairs P_s of s:
     iterations saved = 1 - sum_{P_s} it_m / sum_{P_s} it_benchmark
     initial motion   = 1 - sum_{P_s} d_m  / sum_{P_s} d_benchmark
 with it the iterations to converge (budget + 1 for a run that did not converge) and
-d = ||x_slider,1 - x_slider,last||_2 of each run against its own last iteration. "average" is the
+d = ||x_slider,1 - x_slider,last||_2 of each run against its own last iteration (a run cut short
+by a failed solve: against its benchmark's last iteration). "average" is the
 mean of the system values (the paper's Avg. column); "pooled" applies the formulas over all
 validation pairs at once. Values in percent.
 """
@@ -16,11 +17,11 @@ import pandas as pd
 
 from .runfile import initial_motion
 
-PAPER = {  # Table I of the paper, percent: (sys 1, sys 2, sys 3, avg)
-    ("direct", "iterations_saved"): (25, 2, 37, 21),
-    ("direct", "initial_motion"): (53, 43, 61, 52),
-    ("burner", "iterations_saved"): (42, 26, 64, 44),
-    ("burner", "initial_motion"): (62, 68, 75, 68),
+PAPER = {  # Table I of the paper, percent, by system id and "average"
+    ("direct", "iterations_saved"): {1: 25, 2: 2, 3: 37, "average": 21},
+    ("direct", "initial_motion"): {1: 53, 2: 43, 3: 61, "average": 52},
+    ("burner", "iterations_saved"): {1: 42, 2: 26, 3: 64, "average": 44},
+    ("burner", "initial_motion"): {1: 62, 2: 68, 3: 75, "average": 68},
 }
 METRICS = ("iterations_saved", "initial_motion")
 
@@ -31,12 +32,28 @@ def iterations(record: dict) -> int:
     return int(it) if it is not None else int(record["budget"]) + 1
 
 
+def motion(record: dict, reference: dict) -> float:
+    """d of a run: against its own last iteration, or, when a solve cut it short, against the
+    last iteration of ``reference`` (the pair's benchmark run); NaN if neither ran to the end."""
+    if not record["n_iterations"]:
+        return float("nan")
+    if record["n_iterations"] == record["budget"]:
+        return initial_motion(record)
+    if reference["n_iterations"] == reference["budget"]:
+        first = np.asarray(record["x_slider"][0])
+        return float(np.linalg.norm(first - np.asarray(reference["x_slider"][-1])))
+    return float("nan")
+
+
 def _saved(hot: list[dict], bench: list[dict]) -> dict[str, float]:
+    """Both metrics over a set of pairs; pairs without a defined d leave the motion sums."""
     it_h = sum(iterations(r) for r in hot)
     it_b = sum(iterations(r) for r in bench)
-    d_h = sum(initial_motion(r) for r in hot)
-    d_b = sum(initial_motion(r) for r in bench)
-    return {"iterations_saved": 100 * (1 - it_h / it_b), "initial_motion": 100 * (1 - d_h / d_b)}
+    d = np.array([(motion(h, b), motion(b, b)) for h, b in zip(hot, bench, strict=True)])
+    d = d[np.isfinite(d).all(axis=1)]
+    d_h, d_b = d[:, 0].sum(), d[:, 1].sum()
+    return {"iterations_saved": 100 * (1 - it_h / it_b),
+            "initial_motion": 100 * (1 - d_h / d_b) if len(d) else float("nan")}
 
 
 def table1(benchmark: dict[tuple[int, int], dict],
@@ -57,16 +74,17 @@ def table1(benchmark: dict[tuple[int, int], dict],
         pooled = _saved([runs[p] for p in pairs], [benchmark[p] for p in pairs])
         for metric in METRICS:
             paper = PAPER.get((method, metric))
-            for i, s in enumerate(systems):
+            for s in systems:
                 values, mine = per_system[s]
                 rows.append({"method": method, "metric": metric, "system": str(s),
                              "value": values[metric],
-                             "paper": float(paper[i]) if paper and i < 3 else np.nan,
+                             "paper": float(paper.get(s, np.nan)) if paper else np.nan,
                              "n_pairs": len(mine),
                              "n_not_converged": sum(not runs[p]["converged"] for p in mine)})
             rows.append({"method": method, "metric": metric, "system": "average",
                          "value": float(np.mean([per_system[s][0][metric] for s in systems])),
-                         "paper": float(paper[3]) if paper else np.nan, "n_pairs": len(pairs),
+                         "paper": float(paper["average"]) if paper else np.nan,
+                         "n_pairs": len(pairs),
                          "n_not_converged": sum(not runs[p]["converged"] for p in pairs)})
             rows.append({"method": method, "metric": metric, "system": "pooled",
                          "value": pooled[metric], "paper": np.nan, "n_pairs": len(pairs),
