@@ -130,7 +130,8 @@ forest:
   features_per_tree: 3      # of 4 inputs for forest 1, of the 4 entries of p for forest 2
   restarts: 10
   seed: 2022
-  theta_ref_inputs: oob     # forest 2 learns from forest 1's out-of-bag p (oob) or converged p
+  theta_ref_inputs: converged  # forest 2 learns from the converged p (or forest 1's out-of-bag p:
+                              # oob); chosen by leave-one-out on the training pairs, see README
 
 # Burner-run approach (Sec. IV-C). The burner run's default parameters are the benchmark
 # initialization of the example task.

@@ -100,9 +100,9 @@ def train_direct(x: np.ndarray, p: np.ndarray, theta_ref: np.ndarray,
                  settings: dict) -> DirectModel:
     """Both forests of the direct approach (settings: the config's ``forest`` section).
 
-    Forest 2 is trained on forest 1's out-of-bag p (``theta_ref_inputs: oob``): at prediction time
-    it is fed forest 1's output, so it learns from inputs with the errors forest 1 makes on pairs
-    it has not seen; ``converged`` trains it on the benchmark's converged p instead.
+    ``theta_ref_inputs: converged`` trains forest 2 on the benchmark's converged p, each paired
+    with its own theta_ref; ``oob`` trains it on forest 1's out-of-bag p instead, the inputs it
+    will see at prediction time (stacking). benchmarks/forest_loo.py compares the two.
     """
     kw = {k: int(settings[k]) for k in ("n_estimators", "max_depth", "min_samples_split",
                                         "features_per_tree", "restarts")}
