@@ -67,8 +67,3 @@ def tau_from_p(p: np.ndarray, task: Task, n: int) -> np.ndarray:
 def tasks_from_config(config: dict) -> list[Task]:
     """Tasks in the order of the config's task list (numbered 01, 02, ... in that order)."""
     return [Task.from_dict(t) for t in config["tasks"]]
-
-
-def task_label(number: int) -> str:
-    """Two-digit label of a 1-based task number, as in the run file names."""
-    return f"{number:02d}"
