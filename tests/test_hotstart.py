@@ -203,3 +203,22 @@ def test_table1_paper_values_follow_the_system_ids():
     t = table1(bench, {"direct": hot}).set_index(["metric", "system"])
     assert t.loc[("iterations_saved", "3"), "paper"] == 37
     assert t.loc[("iterations_saved", "1"), "paper"] == 25
+
+
+def test_simulator_fidelity_changes_the_burner_runs_not_the_labels(config):
+    from hotstart.burner import default_parameters
+    from hotstart.ocp import ControlStep
+    from hotstart.simulator import simulate_samples
+    from hotstart.tasks import Task
+
+    label = ControlStep(150, 1e-3, substeps=int(config["simulator"]["ocp_substeps"]))
+    default = default_parameters(ControlStep(150, 1e-3), ModelParams.from_dict(config["model"]),
+                                 Task.from_dict(config["example_task"]))
+    approx = simulate_samples(config, np.arange(2), label, default)
+    high = copy.deepcopy(config)
+    high["simulator"]["fidelity"] = "plant"
+    plant = simulate_samples(high, np.arange(2), label, default)
+    assert approx["success"].all() and plant["success"].all()
+    assert approx["burner"].shape == (2, 150)
+    np.testing.assert_allclose(approx["p"], plant["p"])  # one OCP on the same virtual model
+    assert np.abs(approx["burner"] - plant["burner"]).max() > 1e-3  # lag, delay, play act
