@@ -16,6 +16,7 @@ def test_default_and_smoke_configs_are_valid(config):
     from conftest import load_config
 
     validate(load_config("smoke.yaml"), SCHEMA)
+    validate(load_config("ablation_plant_fidelity.yaml"), SCHEMA)
 
 
 @pytest.mark.parametrize(
