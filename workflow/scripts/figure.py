@@ -14,19 +14,17 @@ if params.figure == "fig7":
     import torch
 
     fig = figures.network_architecture(torch.load(inp.model, weights_only=True)["state_dict"])
-    figures.save_figure(fig, snakemake.output.png, snakemake.output.pdf)  # noqa: F821
-    raise SystemExit(0)
-record = load(inp.run)
-if params.figure == "fig8":
-    runs = {"benchmark": record}
+elif params.figure == "fig8":
+    runs = {"benchmark": load(inp.run)}
     runs.update({load(p)["method"]: load(p) for p in inp.hotstart})
     fig = figures.hotstart_comparison(runs)
 elif params.figure == "fig3":
-    fig = figures.input_parametrization(record)
+    fig = figures.input_parametrization(load(inp.run))
 elif params.figure == "fig5":
-    fig = figures.tasks_figure(tasks_from_config({"tasks": params.tasks}), int(params.N), record)
+    fig = figures.tasks_figure(tasks_from_config({"tasks": params.tasks}), int(params.N),
+                               load(inp.run))
 elif params.figure == "fig6":
-    fig = figures.benchmark_ilc(record)
+    fig = figures.benchmark_ilc(load(inp.run))
 else:
     raise ValueError(f"unknown figure {params.figure!r}")
 figures.save_figure(fig, snakemake.output.png, snakemake.output.pdf)  # noqa: F821
