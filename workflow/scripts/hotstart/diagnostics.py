@@ -5,8 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .runfile import initial_motion
-from .table1 import iterations
+from .table1 import iterations, motion
 
 
 def benchmark_predictions(benchmark: dict[tuple[int, int], dict]) -> dict:
@@ -56,8 +55,8 @@ def prediction_rows(predictions: dict, hot: dict[tuple[int, int], dict],
             "benchmark_first_max_nu": float(max(bench["nu"][0])),
             "iterations": iterations(run), "benchmark_iterations": iterations(bench),
             "converged": bool(run["converged"]),
-            "initial_motion": initial_motion(run),
-            "benchmark_initial_motion": initial_motion(bench),
+            "initial_motion": motion(run, bench),
+            "benchmark_initial_motion": motion(bench, bench),
             "p_change_other_burner": _relative_spread(p_hat, swapped),
             "p_spread_other_systems": _relative_spread(p_true, spread),
         })

@@ -98,8 +98,8 @@ def benchmark_ilc(record: dict) -> plt.Figure:
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
     for i in range(its):
         c = cmap(i / max(its - 1, 1))
-        axes[0].plot(k, record["tau"][i], color=c, lw=1.2 if i in (0, its - 1) else 0.7)
         ends = i in (0, its - 1)
+        axes[0].plot(k, record["tau"][i], color=c, lw=1.2 if ends else 0.7)
         axes[1].plot(k, np.asarray(record["x_slider"][i]) * 1e3, color=c,
                      lw=1.2 if ends else 0.7, label=f"{i + 1}" if ends else None)
     _constraint_markers(axes[1], task, n, color="C3", label="constraints")

@@ -20,6 +20,7 @@ nominal geometry, as on the rig, which measures nothing else.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, fields
 
 import casadi as ca
@@ -173,6 +174,18 @@ def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = Tru
     return ca.Function("tick", [z, inp, pp], [z_next, out])
 
 
+@functools.lru_cache(maxsize=16)
+def rollout_function(delay_ticks: int, tick: float, substeps: int, play: bool, lag: bool,
+                     quantize: bool, n_ticks: int) -> ca.Function:
+    """The closed-loop rollout over ``n_ticks`` ticks, built once per plant structure.
+
+    Machines of one structure differ only in the parameter vector passed at call time, so the
+    simulator's virtual machines and the fleet share a few of these.
+    """
+    return tick_function(delay_ticks, tick, substeps, play, lag, quantize).mapaccum(
+        "rollout", n_ticks)
+
+
 class Plant:
     """Closed-loop rollout of one machine for N samples, built once per structure."""
 
@@ -187,10 +200,9 @@ class Plant:
         self.reference_hold = reference_hold
         self.geometry = geometry  # nominal (l1, l2) through which the rig derives x_slider
         self._play, lag, quantize = params.play > 0, params.T_lag > 0, params.cpr > 0
-        tick = tick_function(params.delay_ticks, dt / ticks_per_sample, substeps, self._play,
-                             lag, quantize)
-        self._nz = tick.size1_in(0)
-        self._roll = tick.mapaccum("rollout", n * ticks_per_sample)
+        self._roll = rollout_function(params.delay_ticks, dt / ticks_per_sample, substeps,
+                                      self._play, lag, quantize, n * ticks_per_sample)
+        self._nz = self._roll.size1_in(0)
         self._pv = params.vector()
 
     def initial_state(self, theta_ref0: float = np.pi) -> np.ndarray:
