@@ -5,17 +5,17 @@ rule benchmark_ilc:
         code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
     output:
         "results/benchmark/sys{system}/task{task}.json",
-    params:
-        pair=benchmark_pair,
     log:
         "results/logs/benchmark_ilc/sys{system}_task{task}.log",
     benchmark:
         "results/benchmarks/benchmark_ilc/sys{system}_task{task}.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        pair=benchmark_pair,
     script:
         "../scripts/benchmark_ilc.py"
 
@@ -36,10 +36,10 @@ rule benchmark_dataset:
         "results/logs/benchmark_dataset.log",
     benchmark:
         "results/benchmarks/benchmark_dataset.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
-    conda:
-        STUDY_ENV
     script:
         "../scripts/benchmark_dataset.py"

@@ -5,18 +5,18 @@ rule burner_run:
         code=library("burner", "plant", "study", "model", "tasks"),
     output:
         "results/burner/sys{system}.csv",
-    params:
-        pair=burner_pair,
-        reference_task=config["example_task"],
     log:
         "results/logs/burner_run/sys{system}.log",
     benchmark:
         "results/benchmarks/burner_run/sys{system}.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        pair=burner_pair,
+        reference_task=config["example_task"],
     script:
         "../scripts/burner_run.py"
 
@@ -29,17 +29,17 @@ rule simulate:
         code=library("simulator", "burner", "plant", "model", "tasks", "ocp"),
     output:
         "results/simulated/shard{shard}.npz",
-    params:
-        config=SIMULATOR_CONFIG,
     log:
         "results/logs/simulate/shard{shard}.log",
     benchmark:
         "results/benchmarks/simulate/shard{shard}.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=800,
-    conda:
-        STUDY_ENV
+    params:
+        config=SIMULATOR_CONFIG,
     script:
         "../scripts/simulate.py"
 
@@ -62,21 +62,21 @@ rule train_network:
             category="Hot-start models",
         ),
         pdf="results/figures/network_loss.pdf",
+    log:
+        "results/logs/train_network.log",
+    benchmark:
+        "results/benchmarks/train_network.tsv"
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
     params:
         split=SPLIT,
         tasks=config["tasks"],
         systems=SYSTEMS,
         network=config["network"],
         N=config["N"],
-    log:
-        "results/logs/train_network.log",
-    benchmark:
-        "results/benchmarks/train_network.tsv"
-    threads: config["network"]["threads"]
-    resources:
-        mem_mb=2000,
-    conda:
-        STUDY_ENV
     script:
         "../scripts/train_network.py"
 
@@ -92,6 +92,15 @@ rule learning_curve:
     output:
         csv="results/models/learning_curve.csv",
         png="results/figures/learning_curve.png",
+    log:
+        "results/logs/learning_curve.log",
+    benchmark:
+        "results/benchmarks/learning_curve.tsv"
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
     params:
         split=SPLIT,
         tasks=config["tasks"],
@@ -99,14 +108,5 @@ rule learning_curve:
         network=config["network"],
         N=config["N"],
         fractions=[0.0625, 0.125, 0.25, 0.5, 1.0],
-    log:
-        "results/logs/learning_curve.log",
-    benchmark:
-        "results/benchmarks/learning_curve.tsv"
-    threads: config["network"]["threads"]
-    resources:
-        mem_mb=2000,
-    conda:
-        STUDY_ENV
     script:
         "../scripts/learning_curve.py"

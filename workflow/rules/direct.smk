@@ -2,17 +2,17 @@ rule split:
     """The training and validation pairs (paper Sec. V-A), as the workflow computed them."""
     output:
         "results/split.json",
-    params:
-        split=SPLIT,
     log:
         "results/logs/split.log",
     benchmark:
         "results/benchmarks/split.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=200,
-    conda:
-        STUDY_ENV
+    params:
+        split=SPLIT,
     script:
         "../scripts/split.py"
 
@@ -26,18 +26,18 @@ rule train_forest:
     output:
         model="results/models/forest.joblib",
         info="results/models/forest.json",
-    params:
-        split=SPLIT,
-        tasks=config["tasks"],
-        forest=config["forest"],
     log:
         "results/logs/train_forest.log",
     benchmark:
         "results/benchmarks/train_forest.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
-    conda:
-        STUDY_ENV
+    params:
+        split=SPLIT,
+        tasks=config["tasks"],
+        forest=config["forest"],
     script:
         "../scripts/train_forest.py"

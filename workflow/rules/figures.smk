@@ -10,17 +10,17 @@ rule fig3_input_parametrization:
             category="Figures",
         ),
         pdf="results/figures/fig3_input_parametrization.pdf",
-    params:
-        figure="fig3",
     log:
         "results/logs/fig3_input_parametrization.log",
     benchmark:
         "results/benchmarks/fig3_input_parametrization.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        figure="fig3",
     script:
         "../scripts/figure.py"
 
@@ -35,19 +35,19 @@ rule fig5_tasks:
             "results/figures/fig5_tasks.png", caption="../report/fig5.rst", category="Figures"
         ),
         pdf="results/figures/fig5_tasks.pdf",
-    params:
-        figure="fig5",
-        tasks=config["tasks"],
-        N=config["N"],
     log:
         "results/logs/fig5_tasks.log",
     benchmark:
         "results/benchmarks/fig5_tasks.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        figure="fig5",
+        tasks=config["tasks"],
+        N=config["N"],
     script:
         "../scripts/figure.py"
 
@@ -64,17 +64,17 @@ rule fig6_benchmark_ilc:
             category="Figures",
         ),
         pdf="results/figures/fig6_benchmark_ilc.pdf",
-    params:
-        figure="fig6",
     log:
         "results/logs/fig6_benchmark_ilc.log",
     benchmark:
         "results/benchmarks/fig6_benchmark_ilc.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        figure="fig6",
     script:
         "../scripts/figure.py"
 
@@ -89,17 +89,17 @@ rule fig7_network:
             "results/figures/fig7_network.png", caption="../report/fig7.rst", category="Figures"
         ),
         pdf="results/figures/fig7_network.pdf",
-    params:
-        figure="fig7",
     log:
         "results/logs/fig7_network.log",
     benchmark:
         "results/benchmarks/fig7_network.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        figure="fig7",
     script:
         "../scripts/figure.py"
 
@@ -120,16 +120,16 @@ rule fig8_hotstart:
             "results/figures/fig8_hotstart.png", caption="../report/fig8.rst", category="Figures"
         ),
         pdf="results/figures/fig8_hotstart.pdf",
-    params:
-        figure="fig8",
     log:
         "results/logs/fig8_hotstart.log",
     benchmark:
         "results/benchmarks/fig8_hotstart.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        figure="fig8",
     script:
         "../scripts/figure.py"

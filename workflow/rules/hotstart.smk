@@ -4,19 +4,19 @@ rule predict:
         unpack(predict_inputs),
     output:
         "results/predictions/{method}.json",
-    params:
-        split=SPLIT,
-        tasks=config["tasks"],
-        systems=SYSTEMS,
     log:
         "results/logs/predict/{method}.log",
     benchmark:
         "results/benchmarks/predict/{method}.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
-    conda:
-        STUDY_ENV
+    params:
+        split=SPLIT,
+        tasks=config["tasks"],
+        systems=SYSTEMS,
     script:
         "../scripts/predict.py"
 
@@ -24,22 +24,22 @@ rule predict:
 rule hotstart_ilc:
     """The ILC run of one validation pair hot-started by one method (Sec. IV, V)."""
     input:
-        predictions="results/predictions/{method}.json",
         **ILC_SOLVERS,
+        predictions="results/predictions/{method}.json",
         code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
     output:
         "results/hotstart/{method}/sys{system}/task{task}.json",
-    params:
-        pair=benchmark_pair,
     log:
         "results/logs/hotstart_ilc/{method}_sys{system}_task{task}.log",
     benchmark:
         "results/benchmarks/hotstart_ilc/{method}_sys{system}_task{task}.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=500,
-    conda:
-        STUDY_ENV
+    params:
+        pair=benchmark_pair,
     script:
         "../scripts/hotstart_ilc.py"
 
@@ -53,18 +53,18 @@ rule table1:
     output:
         csv=report("results/table1.csv", caption="../report/table1.rst", category="Table I"),
         md="results/table1.md",
-    params:
-        split=SPLIT,
-        methods=METHODS,
     log:
         "results/logs/table1.log",
     benchmark:
         "results/benchmarks/table1.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
-    conda:
-        STUDY_ENV
+    params:
+        split=SPLIT,
+        methods=METHODS,
     script:
         "../scripts/table1.py"
 
@@ -79,17 +79,17 @@ rule diagnostics:
         code=library("diagnostics", "table1", "runfile"),
     output:
         report("results/predictions.csv", caption="../report/predictions.rst", category="Table I"),
-    params:
-        split=SPLIT,
-        methods=METHODS,
     log:
         "results/logs/diagnostics.log",
     benchmark:
         "results/benchmarks/diagnostics.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
-    conda:
-        STUDY_ENV
+    params:
+        split=SPLIT,
+        methods=METHODS,
     script:
         "../scripts/diagnostics.py"

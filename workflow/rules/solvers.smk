@@ -4,17 +4,17 @@ rule build_solver:
         code=library("model", "ocp"),
     output:
         "results/solvers/{step}_rk{substeps}.so",
-    params:
-        N=config["N"],
-        dt=config["dt"],
     log:
         "results/logs/build_solver/{step}_rk{substeps}.log",
     benchmark:
         "results/benchmarks/build_solver/{step}_rk{substeps}.tsv"
+    conda:
+        STUDY_ENV
     threads: 1
     resources:
         mem_mb=1500,
-    conda:
-        STUDY_ENV
+    params:
+        N=config["N"],
+        dt=config["dt"],
     script:
         "../scripts/build_solver.py"
