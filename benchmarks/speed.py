@@ -1,13 +1,16 @@
-"""Speed benchmark of the ILC stage: prints solve, rollout, run, start-up and stage wall times.
+"""Speed benchmark of an ILC job: its pieces, a whole run and the start-up, against targets.
 
-Usage: python benchmarks/speed.py [--repeats 20] [--skip-stage]
-The stage time runs the benchmark stage (solvers + 72 ILC jobs + dataset) of a copy of the
-workflow in a temporary folder with `snakemake --cores 2`. Figures vary by about 30% run to run.
+Usage: python benchmarks/speed.py [--runs 5] [--skip-stage]
+Medians. The control and correction steps are timed inside real ILC runs of the example pair
+(system 1), so the control step is dual-warm-started as in the study. The stage time runs the
+benchmark stage (solvers + 72 ILC jobs + dataset) of a copy of the workflow in a temporary
+folder with `snakemake --cores 2`. Figures vary by about 20% run to run on a shared machine.
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import shutil
 import statistics
 import subprocess
@@ -19,93 +22,127 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
-import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from hotstart.model import ModelParams  # noqa: E402
 from hotstart.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
+from hotstart.plant import compile_rollout  # noqa: E402
 from hotstart.study import (  # noqa: E402
     example_task_number,
     make_plant,
     make_steps,
     pair_config,
+    plant_structure,
     run_pair,
 )
-from hotstart.tasks import Task  # noqa: E402
+
+TARGETS_MS = {
+    "control step": 14.0,
+    "correction step": 7.0,
+    "plant rollout": 5.0,
+    "10-iteration ILC run": 300.0,
+    "build stage": 15000.0,
+}
 
 
-def median_ms(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
+class Timed:
+    """Wraps a method and keeps the wall time of every call."""
+
+    def __init__(self, obj, name: str) -> None:
+        self.times: list[float] = []
+        inner = getattr(obj, name)
+
+        def call(*a, **kw):
+            t0 = time.perf_counter()
+            out = inner(*a, **kw)
+            self.times.append(time.perf_counter() - t0)
+            return out
+
+        setattr(obj, name, call)
+
+
+def median_ms(times: list[float]) -> float:
     return 1e3 * statistics.median(times)
 
 
-def time_steps(label: str, pc: dict, task: Task, model: ModelParams, libraries: tuple,
-               repeats: int) -> list[tuple[str, float]]:
-    """Median times of the control step, the correction step and a whole ILC run."""
-    control, correction = make_steps(pc, *libraries)
-    sol = control.solve(task, model)
-    exp = make_plant(pc).run(sol.tau_ff, sol.theta_ref)
-    alpha0 = np.zeros(int(pc["N"]))
-    sigma = (pc["ilc"]["sigma_theta"], pc["ilc"]["sigma_alpha"], pc["ilc"]["sigma_dalpha"])
-    return [
-        (f"control step, {label}", median_ms(lambda: control.solve(task, model), repeats)),
-        (f"correction step, {label}", median_ms(
-            lambda: correction.solve(exp.tau, exp.theta, alpha0, model, sigma), repeats)),
-        (f"10-iteration ILC run, {label}",
-         median_ms(lambda: run_pair(pc, control, correction), max(3, repeats // 5))),
-    ]
+def wall(fn) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
+def ilc_pieces(label: str, pc: dict, libs: dict, rollout: str | None, runs: int) -> list:
+    """Median control step, correction step, rollout and run time over ``runs`` ILC runs."""
+    control, correction = make_steps(pc, libs.get("control_step"), libs.get("correction_step"))
+    plant = make_plant(pc, rollout)
+    timers = {"control step": Timed(control, "solve"),
+              "correction step": Timed(correction, "solve"),
+              "plant rollout": Timed(plant, "run")}
+    run_pair(pc, control, correction, plant=plant)  # warm-up (loads, first calls)
+    for t in timers.values():
+        t.times.clear()
+    run_times = [wall(lambda: run_pair(pc, control, correction, plant=plant))
+                 for _ in range(runs)]
+    rows = [(f"{name}, {label}", median_ms(t.times), name) for name, t in timers.items()]
+    return rows + [(f"10-iteration ILC run, {label}", median_ms(run_times),
+                    "10-iteration ILC run")]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=20)
+    ap.add_argument("--runs", type=int, default=5, help="ILC runs per setting")
     ap.add_argument("--skip-stage", action="store_true", help="skip the 72-job stage timing")
     args = ap.parse_args()
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     pc = pair_config(config, 1, example_task_number(config))
-    task, model = Task.from_dict(pc["task"]), ModelParams.from_dict(pc["model"])
+    reference = copy.deepcopy(pc)
+    reference["ilc"]["warm_start"] = "primal"
     n, dt = int(config["N"]), float(config["dt"])
+    tps = int(config["simulation"]["ticks_per_sample"])
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         libs = {}
         for step in (ControlStep, CorrectionStep):
-            t0 = time.perf_counter()
             libs[step.name] = f"{tmp}/{step.name}.so"
-            compile_solver(step, libs[step.name], n, dt)
-            rows.append((f"compile {step.name} (gcc -O1)", 1e3 * (time.perf_counter() - t0)))
-        for label, libraries in (("in-memory MX", ()),
-                                 ("compiled", (libs["control_step"], libs["correction_step"]))):
-            rows += time_steps(label, pc, task, model, libraries, args.repeats)
-        plant = make_plant(pc)
-        sol = make_steps(pc)[0].solve(task, model)
-        rows.append(("plant rollout with PID (300 ticks)",
-                     median_ms(lambda: plant.run(sol.tau_ff, sol.theta_ref), args.repeats)))
+            rows.append((f"compile {step.name} (gcc -O1)", 1e3 * wall(
+                lambda s=step: compile_solver(s, libs[s.name], n, dt)), None))
+        rollout = f"{tmp}/rollout.so"
+        rows.append(("compile the plant rollout (gcc -O1)", 1e3 * wall(
+            lambda: compile_rollout(plant_structure(pc), rollout, dt / tps, n * tps)), None))
+        rows += ilc_pieces("the study's settings (compiled, dual warm start)", pc, libs, rollout,
+                           args.runs)
+        rows += ilc_pieces("reference (compiled NLPs, primal warm start, rollout in CasADi)",
+                           reference, libs, None, args.runs)
+        rows += ilc_pieces("in-memory MX, rollout in CasADi", pc, {}, None, 1)
         startup = (
             "import sys; sys.path.insert(0, 'workflow/scripts');"
-            "from hotstart.study import make_steps, pair_config; import yaml;"
-            "c = yaml.safe_load(open('config/config.yaml'));"
-            f"make_steps(pair_config(c, 1, 1), '{libs['control_step']}', "
-            f"'{libs['correction_step']}')"
+            "from hotstart.study import make_plant, make_steps, pair_config; import yaml;"
+            "c = yaml.safe_load(open('config/config.yaml')); pc = pair_config(c, 1, 1);"
+            f"make_steps(pc, '{libs['control_step']}', '{libs['correction_step']}');"
+            f"make_plant(pc, '{rollout}')"
         )
-        rows.append(("per-job start-up (python, imports, load solvers)", median_ms(
-            lambda: subprocess.run([sys.executable, "-c", startup], cwd=ROOT, check=True), 5)))
+        rows.append(("per-job start-up (python, imports, load solvers and rollout)", median_ms(
+            [wall(lambda: subprocess.run([sys.executable, "-c", startup], cwd=ROOT, check=True))
+             for _ in range(5)]), None))
     if not args.skip_stage:
         with tempfile.TemporaryDirectory() as tmp:
             for name in ("Snakefile", "workflow", "config"):
                 src = ROOT / name
                 (shutil.copytree if src.is_dir() else shutil.copy)(src, Path(tmp) / name)
-            t0 = time.perf_counter()
-            subprocess.run(["snakemake", "--cores", "2", "results/benchmark/dataset.csv"],
-                           cwd=tmp, check=True, capture_output=True)
-            rows.append(("benchmark stage wall time, --cores 2 (solvers + 72 runs + dataset)",
-                         1e3 * (time.perf_counter() - t0)))
+            def stage(*targets: str) -> float:
+                return 1e3 * wall(lambda: subprocess.run(["snakemake", "--cores", "2", *targets],
+                                                          cwd=tmp, check=True,
+                                                          capture_output=True))
+
+            rows.append(("build stage wall time, --cores 2 (every solver and rollout)",
+                         stage("--until", "build_solver", "build_rollout"), "build stage"))
+            rows.append(("benchmark stage wall time, --cores 2 (72 runs + dataset)",
+                         stage("results/benchmark/dataset.csv"), None))
     width = max(len(r[0]) for r in rows)
-    for name, ms in rows:
-        print(f"{name:<{width}}  {ms:10.1f} ms")
+    print(f"{'piece':<{width}}  {'median ms':>10}  target")
+    for name, ms, key in rows:
+        target = TARGETS_MS.get(key) if key and ("study's" in name or "stage" in name) else None
+        verdict = "" if target is None else f"<= {target:g} ms: {'hit' if ms <= target else 'miss'}"
+        print(f"{name:<{width}}  {ms:10.1f}  {verdict}")
 
 
 if __name__ == "__main__":

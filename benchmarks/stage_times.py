@@ -1,32 +1,77 @@
-"""Per-rule job times of the last workflow run, from Snakemake's benchmark files.
+"""Per-rule job times and peak memory of the last workflow run, against the speed targets.
 
-Usage: python benchmarks/stage_times.py [results/benchmarks]
-Prints, per rule: jobs, summed job seconds, mean, max, and peak memory (max_rss, MB). The wall
-time of a stage on 2 cores is about the summed seconds / 2 for rules with many jobs.
+Usage: python benchmarks/stage_times.py [results]
+Reads Snakemake's benchmark files (results/benchmarks), the ILC run times the ILC jobs log
+(results/logs) and the simulated set's size. Prints, per rule: jobs, summed, median and longest
+job seconds and peak resident memory (max_rss, MB); then each target with hit or miss (medians).
+The wall time of a stage on 2 cores is about its summed seconds / 2 for rules with many jobs.
 """
 
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
+
+ILC_RULES = ("benchmark_ilc", "hotstart_ilc")
+NETWORK_RULES = ("train_network", "learning_curve")
+
+
+def job_table(root: Path) -> pd.DataFrame:
+    rows = []
+    for path in sorted((root / "benchmarks").rglob("*.tsv")):
+        rel = path.relative_to(root / "benchmarks")
+        t = pd.read_csv(path, sep="\t")
+        rows.append({"rule": rel.parts[0] if len(rel.parts) > 1 else rel.stem,
+                     "s": float(t["s"].iloc[0]), "max_rss": float(t["max_rss"].iloc[0])})
+    return pd.DataFrame(rows)
+
+
+def logged_run_seconds(root: Path, rule: str) -> list[float]:
+    """The 'ILC run: x s' lines the ILC jobs write to their logs."""
+    out = []
+    for log in (root / "logs" / rule).glob("*.log"):
+        m = re.search(r"ILC run: ([\d.]+) s", log.read_text())
+        if m:
+            out.append(float(m.group(1)))
+    return out
+
+
+def verdict(value: float, target: float, unit: str) -> str:
+    hit = "hit" if value <= target else "miss"
+    return f"{value:8.2f} {unit:<3} target <= {target:g} {unit}: {hit}"
 
 
 def main() -> None:
-    root = Path(sys.argv[1] if len(sys.argv) > 1 else "results/benchmarks")
-    rows = []
-    for path in sorted(root.rglob("*.tsv")):
-        rel = path.relative_to(root)
-        rule = rel.parts[0] if len(rel.parts) > 1 else rel.stem
-        t = pd.read_csv(path, sep="\t")
-        rows.append({"rule": rule, "s": float(t["s"].iloc[0]),
-                     "max_rss": float(t["max_rss"].iloc[0])})
-    table = pd.DataFrame(rows).groupby("rule").agg(
-        jobs=("s", "size"), total_s=("s", "sum"), mean_s=("s", "mean"), max_s=("s", "max"),
-        max_rss_mb=("max_rss", "max"))
+    root = Path(sys.argv[1] if len(sys.argv) > 1 else "results")
+    jobs = job_table(root)
+    table = jobs.groupby("rule").agg(jobs=("s", "size"), total_s=("s", "sum"),
+                                     median_s=("s", "median"), max_s=("s", "max"),
+                                     max_rss_mb=("max_rss", "max"))
     print(table.sort_values("total_s", ascending=False).round(2).to_string())
-    print(f"\nall jobs: {table['total_s'].sum():.0f} s of job time")
+    print(f"\nall jobs: {table['total_s'].sum():.0f} s of job time\n")
+    for rule in ILC_RULES:
+        if rule not in table.index:
+            continue
+        job = table.loc[rule, "median_s"]
+        run = logged_run_seconds(root, rule)
+        print(f"{rule} job (median)".ljust(34) + verdict(job, 0.5, "s"))
+        if run:
+            print(f"{rule} ILC run (median)".ljust(34) + verdict(float(np.median(run)), 0.3, "s"))
+            print(f"{rule} start-up (job - run)".ljust(34)
+                  + f"{job - float(np.median(run)):8.2f} s")
+    shards = sorted((root / "simulated").glob("shard*.npz"))
+    if shards and "simulate" in table.index:
+        samples = sum(len(np.load(p)["index"]) for p in shards)
+        per_1000 = 1000 * table.loc["simulate", "total_s"] / samples
+        print(f"simulate, per 1000 samples ({samples})".ljust(34) + verdict(per_1000, 30, "s"))
+    heavy = table[(table["max_rss_mb"] > 1024) & ~table.index.isin(NETWORK_RULES)]
+    print("peak memory, every job but the network's".ljust(34)
+          + verdict(float(table.loc[~table.index.isin(NETWORK_RULES), "max_rss_mb"].max()),
+                    1024, "MB") + (f" ({', '.join(heavy.index)})" if len(heavy) else ""))
 
 
 if __name__ == "__main__":

@@ -72,6 +72,8 @@ ilc:
   model_substeps: 1     # RK4 steps per sample in P-hat
   ipopt_max_iter: 3000
   ipopt_tol: 1.0e-8
+  warm_start: primal_dual  # each solve starts from the previous iteration's primal and dual
+                           # solution (primal: IPOPT's own initialization of the duals)
 
 # How the "real" machines are simulated (shared by all systems).
 simulation:

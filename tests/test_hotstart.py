@@ -177,6 +177,57 @@ def test_hotstart_jobs_import_neither_torch_nor_sklearn():
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
 
 
+RULE_DRIVER = """
+import json, runpy, sys, types
+sys.path.insert(0, 'workflow/scripts')
+class Files(types.SimpleNamespace):
+    def __getitem__(self, i):
+        return list(vars(self).values())[i]
+spec = json.loads(sys.argv[1])
+snakemake = types.SimpleNamespace(
+    **{k: Files(**v) for k, v in spec.items() if k in ('input', 'output', 'params', 'wildcards')},
+    log=spec['log'], threads=1)
+runpy.run_path(spec['script'], init_globals={'snakemake': snakemake})
+bad = [m for m in ('torch', 'sklearn', 'joblib') if m in sys.modules]
+assert not bad, f'imported {bad}'
+"""
+
+
+def run_rule_script(script: str, **spec) -> None:
+    """Run a rule script as Snakemake would, with a stand-in ``snakemake`` object, and check
+    that it imported neither torch nor scikit-learn."""
+    import json
+
+    out = subprocess.run([sys.executable, "-c", RULE_DRIVER, json.dumps({"script": script,
+                                                                           **spec})],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-2000:]
+
+
+def test_predict_without_a_network_imports_neither_torch_nor_sklearn(tmp_path, config):
+    import pandas as pd
+
+    train = [(2, 1), (3, 2)]
+    rows = [{"system": s, "task": t, "converged": True, "p1": 1.0, "p2": 2.0, "p3": 3.0,
+             "p4": 4.0} for s, t in train]
+    pd.DataFrame(rows).to_csv(tmp_path / "dataset.csv", index=False)
+    np.savez(tmp_path / "theta_ref.npz", **{f"sys{s}_task{t:02d}": np.linspace(np.pi, 3 * np.pi,
+                                                                               150)
+                                            for s, t in train})
+    split = {"train": [{"system": s, "task": t} for s, t in train],
+             "validation": [{"system": 1, "task": 1}]}
+    out = tmp_path / "mean.json"
+    run_rule_script(
+        "workflow/scripts/predict.py",
+        input={"dataset": str(tmp_path / "dataset.csv"),
+               "theta_ref": str(tmp_path / "theta_ref.npz")},
+        output={"out": str(out)}, log=[str(tmp_path / "predict.log")],
+        params={"split": split, "tasks": config["tasks"], "systems": [1, 2, 3]},
+        wildcards={"method": "mean"})
+    doc = __import__("json").loads(out.read_text())
+    assert doc["pairs"][0]["p"] == [1.0, 2.0, 3.0, 4.0]
+
+
 def test_smoke_config_keeps_the_papers_split_shape():
     train, validation = split_pairs(load_config("smoke.yaml"))
     assert len(train) == 4 and {s for s, _ in train} == {2, 3} and len(validation) == 8

@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 
 from hotstart.model import ModelParams, simulate, x_slider_np
+from hotstart.ocp import ControlStep
+from hotstart.study import make_steps, pair_config
 from hotstart.tasks import Task, tasks_from_config
 
 
@@ -41,10 +43,28 @@ def test_every_task_feasible_on_model(steps, config):
 
 def test_solver_reused_across_tasks(steps):
     control, _ = steps
-    solver = control._solver
-    control.solve(Task(0.07, 40, 40), ModelParams())
-    control.solve(Task(0.08, 52, 44), ModelParams(m3=1.2))
-    assert control._solver is solver
+    solvers = control._solvers
+    cold = solvers.cold
+    first = control.solve(Task(0.07, 40, 40), ModelParams())
+    warm = control.solve(Task(0.07, 40, 40), ModelParams(m3=1.1), warm=first.warm)
+    warm_solver = solvers._warm
+    control.solve(Task(0.08, 52, 44), ModelParams(m3=1.2), warm=warm.warm)
+    assert control._solvers is solvers and solvers.cold is cold
+    assert warm_solver is not None and solvers._warm is warm_solver
+
+
+def test_dual_warm_start_finds_the_cold_optimum_in_fewer_iterations(config):
+    """Warm from a neighbouring problem's primal and dual solution: same p, fewer iterations."""
+    pc = pair_config(config, 1, 11)
+    task, params = Task.from_dict(pc["task"]), ModelParams.from_dict(pc["model"])
+    alpha = 0.2 * np.sin(np.linspace(0, 3, 150))
+    control, _ = make_steps(pc)
+    previous = control.solve(task, params)
+    warm = control.solve(task, params, alpha, previous.warm)
+    cold = ControlStep(150, 1e-3, dual_warm_start=False).solve(task, params, alpha, previous.warm)
+    assert warm.info.success and cold.info.success
+    assert np.abs(warm.p - cold.p).max() < 1e-6
+    assert warm.info.iterations < cold.info.iterations
 
 
 def test_correction_recovers_input_error(steps):

@@ -7,8 +7,8 @@ import pytest
 
 from hotstart.model import ModelParams, simulate
 from hotstart.ocp import ControlStep
-from hotstart.plant import Plant, PlantParams
-from hotstart.study import system_config
+from hotstart.plant import Plant, PlantParams, Structure, compile_rollout
+from hotstart.study import make_plant, pair_config, plant_structure, system_config
 from hotstart.tasks import Task
 
 N = 150
@@ -103,3 +103,36 @@ def test_noise_needs_a_seeded_stream(machine):
     c = plant.run(tau, ref, np.random.default_rng(2)).theta
     np.testing.assert_array_equal(a, b)
     assert not np.array_equal(a, c)
+
+
+def test_structure_key_round_trips():
+    for s in (Structure(2, 10, True, True, True), Structure(0, 1, False, False, False),
+              Structure(1, 4, False, True, False)):
+        assert Structure.from_key(s.key) == s
+    assert Structure(0, 1, False, False, False).key == "d0_k1_rigid"
+    with pytest.raises(ValueError, match="d2_k10_foo"):
+        Structure.from_key("d2_k10_foo")
+
+
+def test_compiled_rollout_gives_the_same_encoder_counts(config, steps, tmp_path):
+    """On every machine of the fleet: compiled C and CasADi's virtual machine agree exactly."""
+    control, _ = steps
+    sol = control.solve(Task(0.0745, 48, 48), ModelParams.from_dict(config["model"]))
+    tps = int(config["simulation"]["ticks_per_sample"])
+    libraries = {}
+    for entry in config["systems"]:
+        pc = pair_config(config, entry["id"], 11)
+        key = plant_structure(pc).key
+        if key not in libraries:
+            libraries[key] = str(tmp_path / f"rollout_{key}.so")
+            compile_rollout(plant_structure(pc), libraries[key], config["dt"] / tps, N * tps)
+        compiled = make_plant(pc, libraries[key]).run(sol.tau_ff, sol.theta_ref)
+        reference = make_plant(pc).run(sol.tau_ff, sol.theta_ref)
+        counts = np.round(compiled.theta / (2 * np.pi / entry["encoder"]["cpr"]))
+        np.testing.assert_array_equal(
+            counts, np.round(reference.theta / (2 * np.pi / entry["encoder"]["cpr"])))
+        for name, signal in reference.ticks.items():
+            np.testing.assert_array_equal(compiled.ticks[name], signal, err_msg=name)
+    other = dataclasses.replace(PlantParams.from_config(system_config(config, 1)), play=0.0)
+    with pytest.raises(ValueError, match="another plant structure"):
+        Plant(other, N, library=next(iter(libraries.values())))

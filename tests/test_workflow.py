@@ -118,3 +118,28 @@ def test_rerunning_one_pair_gives_identical_bytes(smoke):
     out = snakemake(smoke, "--cores", "1", "--configfile", "config/smoke.yaml", "--force", target)
     assert job_counts(out.stdout + out.stderr) == {"benchmark_ilc": 1, "total": 1}
     assert (smoke / target).read_bytes() == before
+
+
+FIGURE_RULES = {"fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc", "fig7_network",
+                "fig8_hotstart", "network_loss"}
+
+
+def planned_jobs(root: Path) -> dict[str, int]:
+    out = snakemake(root, "-n", "--configfile", "config/smoke.yaml")
+    text = out.stdout + out.stderr
+    return {} if "Nothing to be done" in text else job_counts(text)
+
+
+def test_a_copied_study_plans_no_job(smoke, tmp_path):
+    copy = tmp_path / "moved"
+    shutil.copytree(smoke, copy, symlinks=True)  # copy2: the times are kept, as `cp -a` does
+    assert planned_jobs(copy) == {}
+
+
+def test_restyling_a_figure_plans_figure_jobs_only(smoke, tmp_path):
+    copy = tmp_path / "restyled"
+    shutil.copytree(smoke, copy, symlinks=True)
+    figures = copy / "workflow" / "scripts" / "hotstart" / "figures.py"
+    figures.write_text(figures.read_text() + "\n# a restyle\n")
+    jobs = planned_jobs(copy)
+    assert set(jobs) - {"all", "total"} == FIGURE_RULES, jobs

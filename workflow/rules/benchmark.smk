@@ -2,7 +2,10 @@ rule benchmark_ilc:
     """The benchmark ILC run of one machine-task pair (paper Sec. IV-A)."""
     input:
         **ILC_SOLVERS,
-        code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
+        rollout=pair_rollout,
+        code=library(
+            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
+        ),
     output:
         "results/benchmark/sys{system}/task{task}.json",
     log:

@@ -26,7 +26,8 @@ rule simulate:
     input:
         control=ILC_SOLVERS["control"],
         label=solver("control_step", config["simulator"]["ocp_substeps"]),
-        code=library("simulator", "burner", "plant", "model", "tasks", "ocp"),
+        rollouts=SIMULATOR_ROLLOUTS,
+        code=library("simulator", "burner", "plant", "model", "tasks", "ocp", "codegen"),
     output:
         "results/simulated/shard{shard}.npz",
     log:
@@ -51,17 +52,11 @@ rule train_network:
         burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
         dataset="results/benchmark/dataset.csv",
         theta_ref="results/benchmark/theta_ref.npz",
-        code=library("network", "burner_data", "training", "figures"),
+        code=library("network", "burner_data", "training"),
     output:
         model="results/models/network.pt",
         curves="results/models/network_loss.csv",
         metrics="results/models/network.json",
-        png=report(
-            "results/figures/network_loss.png",
-            caption="../report/network_loss.rst",
-            category="Hot-start models",
-        ),
-        pdf="results/figures/network_loss.pdf",
     log:
         "results/logs/train_network.log",
     benchmark:
@@ -88,10 +83,9 @@ rule learning_curve:
         burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
         dataset="results/benchmark/dataset.csv",
         theta_ref="results/benchmark/theta_ref.npz",
-        code=library("network", "burner_data", "training", "figures"),
+        code=library("network", "burner_data", "training"),
     output:
         csv="results/models/learning_curve.csv",
-        png="results/figures/learning_curve.png",
     log:
         "results/logs/learning_curve.log",
     benchmark:

@@ -1,3 +1,4 @@
+import os
 import sys
 from pathlib import Path
 
@@ -6,8 +7,15 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.config import check_config  # noqa: E402
+from hotstart.simulator import rollout_structures  # noqa: E402
 from hotstart.split import split_document  # noqa: E402
-from hotstart.study import example_task_number, pair_config, system_ids, task_numbers  # noqa: E402
+from hotstart.study import (  # noqa: E402
+    example_task_number,
+    pair_config,
+    plant_structure,
+    system_ids,
+    task_numbers,
+)
 
 validate(config, schema="../schemas/config.schema.yaml")
 check_config(config)
@@ -16,7 +24,9 @@ SYSTEMS = system_ids(config)
 TASKS = [f"{k:02d}" for k in task_numbers(config)]
 EXAMPLE_SYSTEM = int(config["example_system"])
 EXAMPLE_TASK = f"{example_task_number(config):02d}"
-LIBRARY = Path(workflow.basedir) / "workflow" / "scripts" / "hotstart"
+# Relative to the working directory: absolute input paths would make a moved or copied study
+# rerun every job ("Set of input files has changed").
+LIBRARY = Path(os.path.relpath(Path(workflow.basedir) / "workflow" / "scripts" / "hotstart"))
 STUDY_ENV = "../envs/study.yaml"
 SPLIT = split_document(config)  # a pure function of the config: every job is planned up front
 
@@ -25,6 +35,7 @@ wildcard_constraints:
     system="|".join(str(s) for s in SYSTEMS),
     task="|".join(TASKS),
     step="control_step|correction_step",
+    structure=r"d\d+_k\d+_[a-z_]+",
     substeps=r"\d+",
     shard=r"\d+",
     method="|".join(config["hotstart"]["methods"]),
@@ -39,6 +50,20 @@ ILC_SOLVERS = {
     "control": solver("control_step", config["ilc"]["model_substeps"]),
     "correction": solver("correction_step", config["ilc"]["model_substeps"]),
 }
+
+
+def rollout(structure):
+    """The compiled closed-loop rollout of a plant structure (``plant.Structure.key``)."""
+    return f"results/solvers/rollout_{structure.key}.so"
+
+
+ROLLOUTS = {s: rollout(plant_structure(pair_config(config, s, 1))) for s in SYSTEMS}
+SIMULATOR_ROLLOUTS = [rollout(s) for s in rollout_structures(config)]
+
+
+def pair_rollout(wildcards):
+    """The compiled rollout of a pair's machine."""
+    return ROLLOUTS[int(wildcards.system)]
 
 
 def library(*modules):

@@ -133,3 +133,53 @@ rule fig8_hotstart:
         figure="fig8",
     script:
         "../scripts/figure.py"
+
+
+rule network_loss:
+    """The network's training and held-out loss per epoch."""
+    input:
+        curves="results/models/network_loss.csv",
+        metrics="results/models/network.json",
+        code=library("figures"),
+    output:
+        png=report(
+            "results/figures/network_loss.png",
+            caption="../report/network_loss.rst",
+            category="Hot-start models",
+        ),
+        pdf="results/figures/network_loss.pdf",
+    log:
+        "results/logs/network_loss.log",
+    benchmark:
+        "results/benchmarks/network_loss.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+    params:
+        figure="network_loss",
+    script:
+        "../scripts/figure.py"
+
+
+rule fig_learning_curve:
+    """The network's held-out loss against the size of the simulated set (not in `all`)."""
+    input:
+        table="results/models/learning_curve.csv",
+        code=library("figures"),
+    output:
+        png="results/figures/learning_curve.png",
+    log:
+        "results/logs/fig_learning_curve.log",
+    benchmark:
+        "results/benchmarks/fig_learning_curve.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+    params:
+        figure="learning_curve",
+    script:
+        "../scripts/figure.py"

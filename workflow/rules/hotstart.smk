@@ -25,8 +25,11 @@ rule hotstart_ilc:
     """The ILC run of one validation pair hot-started by one method (Sec. IV, V)."""
     input:
         **ILC_SOLVERS,
+        rollout=pair_rollout,
         predictions="results/predictions/{method}.json",
-        code=library("model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime"),
+        code=library(
+            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
+        ),
     output:
         "results/hotstart/{method}/sys{system}/task{task}.json",
     log:

@@ -1,7 +1,7 @@
 rule build_solver:
     """Compile the NLP of one ILC step (control or correction) to a shared library."""
     input:
-        code=library("model", "ocp"),
+        code=library("model", "ocp", "codegen"),
     output:
         "results/solvers/{step}_rk{substeps}.so",
     log:
@@ -18,3 +18,26 @@ rule build_solver:
         dt=config["dt"],
     script:
         "../scripts/build_solver.py"
+
+
+rule build_rollout:
+    """Compile the closed-loop rollout of one plant structure (machine and PID) to a library."""
+    input:
+        code=library("plant", "model", "codegen"),
+    output:
+        "results/solvers/rollout_{structure}.so",
+    log:
+        "results/logs/build_rollout/{structure}.log",
+    benchmark:
+        "results/benchmarks/build_rollout/{structure}.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+    params:
+        N=config["N"],
+        dt=config["dt"],
+        ticks_per_sample=config["simulation"]["ticks_per_sample"],
+    script:
+        "../scripts/build_rollout.py"

@@ -116,7 +116,7 @@ properties:
     type: object
     additionalProperties: false
     required: [iterations, gamma, sigma_theta, sigma_alpha, sigma_dalpha, cost_tolerance,
-               nu_tolerance, model_substeps, ipopt_max_iter, ipopt_tol]
+               nu_tolerance, model_substeps, ipopt_max_iter, ipopt_tol, warm_start]
     properties:
       iterations: {type: integer, minimum: 1}
       gamma: {$ref: "#/$defs/nonnegative"}
@@ -128,6 +128,7 @@ properties:
       model_substeps: {type: integer, minimum: 1}
       ipopt_max_iter: {type: integer, minimum: 1}
       ipopt_tol: {$ref: "#/$defs/positive"}
+      warm_start: {enum: [primal_dual, primal]}
   simulation:
     type: object
     additionalProperties: false

@@ -25,6 +25,17 @@ elif params.figure == "fig5":
                                load(inp.run))
 elif params.figure == "fig6":
     fig = figures.benchmark_ilc(load(inp.run))
+elif params.figure == "network_loss":
+    import json
+    from pathlib import Path
+
+    import pandas as pd
+
+    fig = figures.loss_curves(pd.read_csv(inp.curves), json.loads(Path(inp.metrics).read_text()))
+elif params.figure == "learning_curve":
+    import pandas as pd
+
+    fig = figures.learning_curve(pd.read_csv(inp.table))
 else:
     raise ValueError(f"unknown figure {params.figure!r}")
-figures.save_figure(fig, snakemake.output.png, snakemake.output.pdf)  # noqa: F821
+figures.save_figure(fig, *snakemake.output)  # noqa: F821

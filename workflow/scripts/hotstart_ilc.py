@@ -1,21 +1,25 @@
 """Rule hotstart_ilc: the ILC run of one validation pair, hot-started by one method."""
 
+import sys
+import time
+
 from hotstart.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-import sys  # noqa: E402
 
 from hotstart.runfile import dumps, load, prediction_for  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.study import make_steps, pair_record, run_pair  # noqa: E402
+from hotstart.study import make_plant, make_steps, pair_record, run_pair  # noqa: E402
 
 pc = snakemake.params.pair  # noqa: F821
 method = snakemake.wildcards.method  # noqa: F821
 init = prediction_for(load(snakemake.input.predictions), pc["system"], pc["task_number"])  # noqa: F821
 control, correction = make_steps(pc, snakemake.input.control, snakemake.input.correction)  # noqa: F821
-run = run_pair(pc, control, correction, init=init)
+t0 = time.perf_counter()
+run = run_pair(pc, control, correction, init, make_plant(pc, snakemake.input.rollout))  # noqa: F821
+print(f"ILC run: {time.perf_counter() - t0:.3f} s", file=sys.stderr)
 for solve in run.solves:
     if not solve["success"]:
         print(f"solve failed: {solve}", file=sys.stderr)

@@ -9,7 +9,6 @@ import sys  # noqa: E402
 
 import pandas as pd  # noqa: E402
 
-from hotstart import figures  # noqa: E402
 from hotstart.burner_data import network_datasets, subsample  # noqa: E402
 from hotstart.network import train_network  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
@@ -35,4 +34,3 @@ for fraction in params.fractions:
     print(rows[-1], file=sys.stderr, flush=True)
 table = pd.DataFrame(rows)
 write_atomic(out.csv, table.to_csv(index=False))
-figures.save_figure(figures.learning_curve(table), out.png)

@@ -7,6 +7,7 @@ limit_threads(snakemake.threads)  # noqa: F821
 
 import io  # noqa: E402
 import sys  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -27,7 +28,8 @@ default = default_parameters(default_step, ModelParams.from_dict(config["model"]
                              Task.from_dict(config["example_task"]))
 indices = shard_indices(int(sim["samples"]), int(sim["shards"]),
                         int(snakemake.wildcards.shard))  # noqa: F821
-arrays = simulate_samples(config, indices, label_step, default)
+rollouts = {Path(f).stem.removeprefix("rollout_"): f for f in snakemake.input.rollouts}  # noqa: F821
+arrays = simulate_samples(config, indices, label_step, default, rollouts)
 failed = int((~arrays["success"]).sum())
 print(f"shard {snakemake.wildcards.shard}: {len(indices)} samples, {failed} failed label solves",  # noqa: F821
       file=sys.stderr)

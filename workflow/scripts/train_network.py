@@ -12,7 +12,6 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import torch  # noqa: E402
 
-from hotstart import figures  # noqa: E402
 from hotstart.burner_data import burner_gap, load_burner_runs, network_datasets  # noqa: E402
 from hotstart.network import train_network  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
@@ -43,4 +42,3 @@ write_atomic(out.model, buf.getvalue())
 curves = pd.DataFrame({"epoch": np.arange(1, len(net.curves["train_loss"]) + 1), **net.curves})
 write_atomic(out.curves, curves.to_csv(index=False))
 write_atomic(out.metrics, json.dumps(metrics, indent=1) + "\n")
-figures.save_figure(figures.loss_curves(curves, metrics), out.png, out.pdf)

@@ -128,15 +128,16 @@ def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
         if not sol.info.success:
             run.failed = True
             return run
-        p, theta_ref, warm = sol.p, sol.theta_ref, sol.w
+        p, theta_ref, warm = sol.p, sol.theta_ref, sol.warm
     else:
         p, theta_ref = np.asarray(init[0], dtype=float), np.asarray(init[1], dtype=float)
         warm = control.warm_start(task, p, theta_ref)  # as the benchmark warm-starts from its own
     sigma = (settings.sigma_theta, settings.sigma_alpha, settings.sigma_dalpha)
+    corr = None
     for i in range(1, settings.iterations + 1):
         if i > 1:
             prev = run.iterations[-1].experiment
-            corr = correction.solve(prev.tau, prev.theta, alpha, model, sigma)
+            corr = correction.solve(prev.tau, prev.theta, alpha, model, sigma, corr)
             run.solves.append({"iteration": i, "step": "correction", **corr.info.to_dict()})
             if not corr.info.success:
                 run.failed = True
@@ -147,7 +148,7 @@ def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
             if not sol.info.success:
                 run.failed = True
                 return run
-            p, theta_ref, warm = sol.p, sol.theta_ref, sol.w
+            p, theta_ref, warm = sol.p, sol.theta_ref, sol.warm
         exp = plant.run(tau_from_p(p, task, n), theta_ref, rng)
         nu = constraint_violation(exp.theta, exp.x_slider, task)
         e, j = cost(exp.tau, nu, settings.gamma)

@@ -13,26 +13,26 @@ one solver serves every call. Both NLPs use multiple shooting: the states are de
 
 from __future__ import annotations
 
-import os
-import subprocess
-import tempfile
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import casadi as ca
 import numpy as np
 
+from .codegen import compile_c
 from .model import N_PARAMS, ModelParams, dynamics, geometry, rk4_step
-from .runtime import write_atomic
 from .tasks import Task, interpolation_matrix
 
 THETA_START, THETA_END = np.pi, 3 * np.pi
 SYM = ca.MX
 
 
-def ipopt_options(max_iter: int = 3000, tol: float = 1e-8) -> dict:
-    """Quiet IPOPT with MUMPS (the casadi wheel has no HSL solvers)."""
-    return {
+def ipopt_options(max_iter: int = 3000, tol: float = 1e-8, warm: bool = False) -> dict:
+    """Quiet IPOPT with MUMPS (the casadi wheel has no HSL solvers).
+
+    ``warm``: start from given primal and dual values (the previous ILC iteration's solution)
+    with a small barrier parameter and bound pushes, instead of IPOPT's own initialization.
+    """
+    opts = {
         "ipopt.print_level": 0,
         "ipopt.sb": "yes",
         "print_time": False,
@@ -40,6 +40,29 @@ def ipopt_options(max_iter: int = 3000, tol: float = 1e-8) -> dict:
         "ipopt.tol": float(tol),
         "ipopt.linear_solver": "mumps",
     }
+    if warm:
+        opts.update({
+            "ipopt.warm_start_init_point": "yes",
+            "ipopt.mu_init": 1e-6,
+            "ipopt.warm_start_bound_push": 1e-9,
+            "ipopt.warm_start_mult_bound_push": 1e-9,
+            "ipopt.warm_start_slack_bound_push": 1e-9,
+        })
+    return opts
+
+
+@dataclass
+class WarmStart:
+    """An initial guess: primal values, and the duals of a previous solve if known."""
+
+    x: np.ndarray
+    lam_x: np.ndarray | None = None
+    lam_g: np.ndarray | None = None
+
+    @classmethod
+    def of(cls, sol: dict) -> WarmStart:
+        """The primal and dual solution of an nlpsol call, as a guess for the next solve."""
+        return cls(*(np.array(sol[k]).ravel() for k in ("x", "lam_x", "lam_g")))
 
 
 @dataclass
@@ -65,7 +88,12 @@ class ControlSolution:
     omega: np.ndarray
     tau_ff: np.ndarray
     info: SolveInfo
-    w: np.ndarray = field(repr=False)
+    warm: WarmStart = field(repr=False)
+
+    @property
+    def w(self) -> np.ndarray:
+        """The NLP's primal solution."""
+        return self.warm.x
 
 
 @dataclass
@@ -75,6 +103,7 @@ class CorrectionSolution:
     alpha: np.ndarray
     theta_model: np.ndarray
     info: SolveInfo
+    warm: WarmStart = field(repr=False)
 
 
 def linear_guess(n: int, dt: float) -> np.ndarray:
@@ -95,7 +124,7 @@ def cosine_guess(n: int, dt: float) -> np.ndarray:
 
 def _solve_with_retry(solver: ca.Function, guesses: list[np.ndarray],
                       **kw) -> tuple[dict, SolveInfo]:
-    """Solve from the first guess; on failure retry once from the second."""
+    """Solve from the first guess; on failure retry once from the second (cold solver only)."""
     attempts = 0
     for x0 in guesses[:2]:
         attempts += 1
@@ -106,6 +135,39 @@ def _solve_with_retry(solver: ca.Function, guesses: list[np.ndarray],
     info = SolveInfo(str(stats.get("return_status", "unknown")), bool(stats["success"]),
                      int(stats.get("iter_count", -1)), attempts)
     return sol, info
+
+
+class _Solvers:
+    """One NLP's IPOPT instances: cold (IPOPT's initialization) and, if enabled, dual-warm."""
+
+    def __init__(self, name: str, nlp: dict | str, max_iter: int, tol: float,
+                 dual_warm_start: bool) -> None:
+        self._args = (name, "ipopt", nlp)
+        self.cold = ca.nlpsol(*self._args, ipopt_options(max_iter, tol))
+        self._warm_options = ipopt_options(max_iter, tol, warm=True) if dual_warm_start else None
+        self._warm: ca.Function | None = None
+
+    def solve(self, guesses: list[WarmStart], **kw) -> tuple[dict, SolveInfo]:
+        """Solve from the first guess; on failure retry once from the second.
+
+        A guess with duals uses the dual-warm instance (built on first use), if enabled.
+        """
+        attempts = 0
+        for guess in guesses[:2]:
+            attempts += 1
+            solver, args = self.cold, {"x0": guess.x}
+            if guess.lam_g is not None and self._warm_options is not None:
+                if self._warm is None:
+                    self._warm = ca.nlpsol(*self._args, self._warm_options)
+                solver = self._warm
+                args.update(lam_x0=guess.lam_x, lam_g0=guess.lam_g)
+            sol = solver(**args, **kw)
+            stats = solver.stats()
+            if stats["success"]:
+                break
+        info = SolveInfo(str(stats.get("return_status", "unknown")), bool(stats["success"]),
+                         int(stats.get("iter_count", -1)), attempts)
+        return sol, info
 
 
 class ControlStep:
@@ -119,10 +181,11 @@ class ControlStep:
     name = "control_step"
 
     def __init__(self, n: int, dt: float, substeps: int = 1, max_iter: int = 3000,
-                 tol: float = 1e-8, library: str | None = None) -> None:
+                 tol: float = 1e-8, library: str | None = None,
+                 dual_warm_start: bool = True) -> None:
         self.n, self.dt, self.substeps = n, dt, substeps
         nlp = library if library is not None else self.nlp()
-        self._solver = ca.nlpsol(self.name, "ipopt", nlp, ipopt_options(max_iter, tol))
+        self._solvers = _Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
         n_eq = n + 2 * (n - 1)
         self._n_eq = n_eq
         self._ubg = np.concatenate([np.zeros(n_eq), np.full(n, np.inf)])
@@ -156,30 +219,34 @@ class ControlStep:
         u = interpolation_matrix(task, self.n) @ p
         return np.concatenate([states.T.ravel(), p, u])
 
-    def warm_start(self, task: Task, p: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    def warm_start(self, task: Task, p: np.ndarray, theta: np.ndarray) -> WarmStart:
         """An initial guess from a known (p, theta) trajectory, e.g. a hot start's prediction."""
         omega = np.gradient(np.asarray(theta, dtype=float), self.dt)
-        return self._pack(np.vstack([theta, omega]), np.asarray(p, dtype=float), task)
+        return WarmStart(self._pack(np.vstack([theta, omega]), np.asarray(p, dtype=float), task))
 
     def solve(self, task: Task, params: ModelParams, alpha: np.ndarray | None = None,
-              warm: np.ndarray | None = None) -> ControlSolution:
-        """Optimal p and theta_ref for ``task`` on the model corrected by ``alpha``."""
+              warm: WarmStart | None = None) -> ControlSolution:
+        """Optimal p and theta_ref for ``task`` on the model corrected by ``alpha``.
+
+        ``warm``: the initial guess, e.g. the previous iteration's ``solution.warm``; without
+        it a constant-speed sweep (retry: a cosine sweep).
+        """
         n = self.n
         alpha = np.zeros(n) if alpha is None else np.asarray(alpha, dtype=float)
         m = interpolation_matrix(task, n)
         lbg = np.concatenate([np.zeros(self._n_eq), np.full(n, -np.inf)])
         lbg[self._n_eq + np.array(task.constraint_indices(n))] = task.x_min
         par = np.concatenate([alpha, m.T.ravel(), params.vector()])
-        cold = self._pack(linear_guess(n, self.dt), np.zeros(4), task)
-        retry = self._pack(cosine_guess(n, self.dt), np.zeros(4), task)
+        cold = WarmStart(self._pack(linear_guess(n, self.dt), np.zeros(4), task))
+        retry = WarmStart(self._pack(cosine_guess(n, self.dt), np.zeros(4), task))
         guesses = [cold, retry] if warm is None else [warm, cold]
-        sol, info = _solve_with_retry(self._solver, guesses, p=par, lbx=self._lbx, ubx=self._ubx,
-                                      lbg=lbg, ubg=self._ubg)
-        w = np.array(sol["x"]).ravel()
-        states = w[: 2 * n].reshape(n, 2).T
-        p = w[2 * n: 2 * n + 4]
+        sol, info = self._solvers.solve(guesses, p=par, lbx=self._lbx, ubx=self._ubx, lbg=lbg,
+                                        ubg=self._ubg)
+        start = WarmStart.of(sol)
+        states = start.x[: 2 * n].reshape(n, 2).T
+        p = start.x[2 * n: 2 * n + 4]
         return ControlSolution(p=p, theta_ref=states[0].copy(), omega=states[1].copy(),
-                               tau_ff=m @ p, info=info, w=w)
+                               tau_ff=m @ p, info=info, warm=start)
 
 
 class CorrectionStep:
@@ -192,10 +259,11 @@ class CorrectionStep:
     name = "correction_step"
 
     def __init__(self, n: int, dt: float, substeps: int = 1, max_iter: int = 3000,
-                 tol: float = 1e-8, library: str | None = None) -> None:
+                 tol: float = 1e-8, library: str | None = None,
+                 dual_warm_start: bool = True) -> None:
         self.n, self.dt, self.substeps = n, dt, substeps
         nlp = library if library is not None else self.nlp()
-        self._solver = ca.nlpsol(self.name, "ipopt", nlp, ipopt_options(max_iter, tol))
+        self._solvers = _Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
         self._nw = 3 * n
         self._ng = 2 * (n - 1)
         lbx = np.full(self._nw, -np.inf)
@@ -225,19 +293,27 @@ class CorrectionStep:
         return {"x": w, "p": par, "f": f, "g": ca.vec(gaps)}
 
     def solve(self, u: np.ndarray, theta_meas: np.ndarray, alpha_prev: np.ndarray,
-              params: ModelParams, sigma: tuple[float, float, float]) -> CorrectionSolution:
-        """alpha such that P-hat(u + alpha) reproduces ``theta_meas`` (Eq. 3)."""
+              params: ModelParams, sigma: tuple[float, float, float],
+              previous: CorrectionSolution | None = None) -> CorrectionSolution:
+        """alpha such that P-hat(u + alpha) reproduces ``theta_meas`` (Eq. 3).
+
+        The guess is the measured trajectory and ``alpha_prev``, with the duals of ``previous``
+        (the last correction step of the run) when given.
+        """
         n = self.n
         theta_meas = np.asarray(theta_meas, dtype=float)
         omega = np.gradient(theta_meas, self.dt)
         omega[0] = 0.0
-        warm = np.concatenate([np.vstack([theta_meas, omega]).T.ravel(), alpha_prev])
-        cold = np.concatenate([linear_guess(n, self.dt).T.ravel(), np.zeros(n)])
+        warm = WarmStart(np.concatenate([np.vstack([theta_meas, omega]).T.ravel(), alpha_prev]))
+        if previous is not None:
+            warm.lam_x, warm.lam_g = previous.warm.lam_x, previous.warm.lam_g
+        cold = WarmStart(np.concatenate([linear_guess(n, self.dt).T.ravel(), np.zeros(n)]))
         par = np.concatenate([u, theta_meas, alpha_prev, params.vector(), sigma])
-        sol, info = _solve_with_retry(self._solver, [warm, cold], p=par, lbx=self._lbx,
-                                      ubx=self._ubx, lbg=np.zeros(self._ng), ubg=np.zeros(self._ng))
-        w = np.array(sol["x"]).ravel()
-        return CorrectionSolution(alpha=w[2 * n:], theta_model=w[: 2 * n: 2].copy(), info=info)
+        sol, info = self._solvers.solve([warm, cold], p=par, lbx=self._lbx, ubx=self._ubx,
+                                        lbg=np.zeros(self._ng), ubg=np.zeros(self._ng))
+        start = WarmStart.of(sol)
+        return CorrectionSolution(alpha=start.x[2 * n:], theta_model=start.x[: 2 * n: 2].copy(),
+                                  info=info, warm=start)
 
 
 def compile_solver(step: type[ControlStep] | type[CorrectionStep], library: str, n: int, dt: float,
@@ -248,16 +324,4 @@ def compile_solver(step: type[ControlStep] | type[CorrectionStep], library: str,
     only, so IPOPT options stay free at load time.
     """
     solver = ca.nlpsol(step.name, "ipopt", step(n, dt, substeps, library=None).nlp())
-    with tempfile.TemporaryDirectory() as tmp:
-        c_file = Path(tmp) / f"{step.name}.c"
-        cwd = os.getcwd()
-        os.chdir(tmp)  # generate_dependencies writes into the working directory
-        try:
-            solver.generate_dependencies(c_file.name)
-        finally:
-            os.chdir(cwd)
-        out = Path(tmp) / Path(library).name
-        cc = compiler or os.environ.get("CC", "gcc")
-        subprocess.run([cc, *flags.split(), "-fPIC", "-shared", str(c_file), "-o", str(out)],
-                       check=True)
-        write_atomic(library, out.read_bytes())
+    compile_c(solver.generate_dependencies, library, compiler, flags)

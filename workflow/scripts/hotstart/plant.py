@@ -26,6 +26,7 @@ from dataclasses import dataclass, fields
 import casadi as ca
 import numpy as np
 
+from .codegen import compile_c
 from .model import ModelParams, crank_torque, x_slider_np
 
 DRIVE_KEYS = ("play", "k_play", "c_play", "T_lag", "Kp", "Ki", "Kd", "cpr", "noise_std")
@@ -174,16 +175,77 @@ def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = Tru
     return ca.Function("tick", [z, inp, pp], [z_next, out])
 
 
+@dataclass(frozen=True)
+class Structure:
+    """What a rollout's code depends on besides the horizon: the parameters are call-time inputs.
+
+    ``key`` names it in file names, e.g. ``d2_k10_play_lag_enc`` (``rigid`` without the three).
+    """
+
+    delay_ticks: int
+    substeps: int
+    play: bool
+    lag: bool
+    quantize: bool
+
+    FLAGS = ("play", "lag", "enc")
+
+    @property
+    def key(self) -> str:
+        flags = [f for f, on in zip(self.FLAGS, (self.play, self.lag, self.quantize),
+                                    strict=True) if on]
+        return f"d{self.delay_ticks}_k{self.substeps}_{'_'.join(flags) or 'rigid'}"
+
+    @property
+    def state_size(self) -> int:
+        """Rollout state: mechanics (2, or 4 with play), drive torque if lagged, PID integral and
+        previous error, and the delay line."""
+        return (4 if self.play else 2) + int(self.lag) + 2 + self.delay_ticks
+
+    @classmethod
+    def from_key(cls, key: str) -> Structure:
+        """Inverse of ``key``; ValueError naming the key if it is not one."""
+        parts = key.split("_")
+        try:
+            if parts[0][0] != "d" or parts[1][0] != "k":
+                raise ValueError
+            flags = set(parts[2:]) - {"rigid"}
+            if flags - set(cls.FLAGS) or not parts[2:]:
+                raise ValueError
+            return cls(int(parts[0][1:]), int(parts[1][1:]), "play" in flags, "lag" in flags,
+                       "enc" in flags)
+        except (IndexError, ValueError):
+            raise ValueError(
+                f"not a plant structure key: {key!r} (e.g. 'd2_k10_play_lag_enc')") from None
+
+    @classmethod
+    def of(cls, params: PlantParams, substeps: int) -> Structure:
+        """The structure of machine ``params`` simulated with ``substeps`` RK4 steps per tick."""
+        return cls(int(params.delay_ticks), int(substeps), params.play > 0, params.T_lag > 0,
+                   params.cpr > 0)
+
+
 @functools.lru_cache(maxsize=16)
-def rollout_function(delay_ticks: int, tick: float, substeps: int, play: bool, lag: bool,
-                     quantize: bool, n_ticks: int) -> ca.Function:
+def rollout_function(structure: Structure, tick: float, n_ticks: int) -> ca.Function:
     """The closed-loop rollout over ``n_ticks`` ticks, built once per plant structure.
 
     Machines of one structure differ only in the parameter vector passed at call time, so the
     simulator's virtual machines and the fleet share a few of these.
     """
-    return tick_function(delay_ticks, tick, substeps, play, lag, quantize).mapaccum(
+    s = structure
+    return tick_function(s.delay_ticks, tick, s.substeps, s.play, s.lag, s.quantize).mapaccum(
         "rollout", n_ticks)
+
+
+def compile_rollout(structure: Structure, library: str, tick: float, n_ticks: int,
+                    flags: str = "-O1") -> None:
+    """Generate the C code of a rollout and compile it to ``library`` (same results, ~5x faster).
+
+    The C code evaluates the same operations in the same order as CasADi's virtual machine, so
+    the signals agree to the bit (a test checks the encoder counts on every machine).
+    """
+    fn = rollout_function(structure, tick, n_ticks)
+    compile_c(lambda c_file: fn.generate(c_file, {"with_header": False}), library, flags=flags)
 
 
 class Plant:
@@ -193,15 +255,25 @@ class Plant:
 
     def __init__(self, params: PlantParams, n: int, dt: float = 1e-3, ticks_per_sample: int = 2,
                  substeps: int = 10, reference_hold: str = "linear",
-                 geometry: tuple[float, float] = (0.05, 0.3)) -> None:
+                 geometry: tuple[float, float] = (0.05, 0.3), library: str | None = None) -> None:
+        """``library``: the rollout of this structure compiled by ``compile_rollout``; without
+        it the rollout runs in CasADi's virtual machine (same signals, slower)."""
         if reference_hold not in ("linear", "zoh"):
             raise ValueError(f"reference_hold must be 'linear' or 'zoh', not {reference_hold!r}")
         self.params, self.n, self.dt, self.tps = params, n, dt, ticks_per_sample
         self.reference_hold = reference_hold
         self.geometry = geometry  # nominal (l1, l2) through which the rig derives x_slider
-        self._play, lag, quantize = params.play > 0, params.T_lag > 0, params.cpr > 0
-        self._roll = rollout_function(params.delay_ticks, dt / ticks_per_sample, substeps,
-                                      self._play, lag, quantize, n * ticks_per_sample)
+        self.structure = Structure.of(params, substeps)
+        self._play = self.structure.play
+        n_ticks = n * ticks_per_sample
+        if library is None:
+            self._roll = rollout_function(self.structure, dt / ticks_per_sample, n_ticks)
+        else:
+            self._roll = ca.external("rollout", str(library))
+            if (self._roll.size1_in(0), self._roll.size2_in(1)) != (self.structure.state_size,
+                                                                     n_ticks):
+                raise ValueError(f"{library}: compiled for another plant structure or horizon "
+                                 f"than {self.structure.key} with {n_ticks} ticks")
         self._nz = self._roll.size1_in(0)
         self._pv = params.vector()
 

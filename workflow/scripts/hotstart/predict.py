@@ -1,15 +1,18 @@
 """Hot-start predictions (p, theta_ref) for validation pairs, one document per method.
 
-Only rule predict imports this (and so torch and scikit-learn); ILC jobs read the documents with
-``runfile.prediction_for``.
+Only rule predict imports this; ILC jobs read the documents with ``runfile.prediction_for``.
+scikit-learn and torch are imported only by the methods that use them.
 """
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from .forest import DirectModel, forest_inputs
-from .network import TrainedNetwork
+if TYPE_CHECKING:
+    from .forest import DirectModel
+    from .network import TrainedNetwork
 
 TASK_KEYS = ("x_min", "k_left", "k_right")
 
@@ -24,6 +27,8 @@ def _document(method: str, pairs: list[tuple[int, int]], p: np.ndarray,
 
 def predict_direct(model: DirectModel, pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
     """Forest 1 on [x_min, k_left, k_right, s], forest 2 on forest 1's p."""
+    from .forest import forest_inputs
+
     x = forest_inputs([tasks[t - 1] for _, t in pairs], [s for s, _ in pairs])
     p, theta = model.predict(x)
     return _document("direct", pairs, p, theta)

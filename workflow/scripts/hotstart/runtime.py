@@ -38,14 +38,22 @@ def redirect_log(path: str | os.PathLike) -> None:
     sys.stderr = log
 
 
+MODULES = {"scikit-learn": "sklearn"}  # import names that differ from the package names
+
+
 def package_versions() -> dict[str, str]:
-    """Versions of the study's packages that are installed (provenance)."""
+    """Versions of the study's packages that this process has imported (provenance).
+
+    A package the process never imported cannot have shaped its results, and reading an imported
+    module's version costs nothing (an installed-package lookup costs milliseconds each).
+    """
     out = {"python": platform.python_version()}
     for name in PACKAGES:
-        try:
-            out[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
+        module = sys.modules.get(MODULES.get(name, name))
+        if module is None:
             continue
+        version = getattr(module, "__version__", None)
+        out[name] = str(version) if version else metadata.version(name)
     return out
 
 

@@ -20,7 +20,7 @@ import numpy as np
 from .burner import burner_run
 from .model import ModelParams
 from .ocp import ControlStep
-from .plant import Plant, PlantParams
+from .plant import Plant, PlantParams, Structure
 from .tasks import Task
 
 PERTURBED = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g", "k_t")
@@ -70,13 +70,35 @@ def virtual_plant(sim: dict, model: ModelParams, rng: np.random.Generator, tick:
     )
 
 
+def plant_substeps(machine: PlantParams, substeps_per_tick: int) -> int:
+    """RK4 steps per tick of a virtual machine: the play contact is stiff, a rigid body is not."""
+    return int(substeps_per_tick) if machine.play > 0 else 1
+
+
+def rollout_structures(config: dict) -> list[Structure]:
+    """The rollout structures of the virtual machines at the configured fidelity.
+
+    A drawn machine of another structure (a play clipped to zero) runs in CasADi's virtual
+    machine instead of a compiled rollout: same signals, slower.
+    """
+    sim = config["simulator"]
+    substeps = int(config["simulation"]["substeps_per_tick"])
+    if sim["fidelity"] == "approximate":
+        return [Structure(0, 1, False, False, False)]
+    return [Structure(int(sim["plant_extras"]["delay_ticks"]), substeps, True, True,
+                      int(sim["plant_extras"]["cpr"]) > 0)]
+
+
 def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
-                     default: tuple[np.ndarray, np.ndarray]) -> dict[str, np.ndarray]:
+                     default: tuple[np.ndarray, np.ndarray],
+                     rollouts: dict[str, str] | None = None) -> dict[str, np.ndarray]:
     """Burner runs, tasks, labels (p, theta_ref), parameters and solve status of the samples.
 
     ``default`` = (p, theta_ref): the burner run's default parameters (benchmark initialization
-    of the reference task on P-hat). A failed label solve is kept with ``success = False``.
+    of the reference task on P-hat). ``rollouts``: compiled rollouts by structure key. A failed
+    label solve is kept with ``success = False``.
     """
+    rollouts = rollouts or {}
     sim = config["simulator"]
     n = int(config["N"])
     dt = float(config["dt"])
@@ -85,6 +107,10 @@ def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
     nominal = ModelParams.from_dict(config["model"])
     reference = Task.from_dict(config["example_task"])
     geometry = (nominal.l1, nominal.l2)
+    # Every label solve starts from the primal and dual solution of the reference task on P-hat:
+    # the same guess for every sample, so the set still does not depend on the sharding.
+    start = label_step.solve(reference, nominal)
+    guess = start.warm if start.info.success else None
     out: dict[str, list] = {k: [] for k in ("index", "burner", "task", "p", "theta_ref", "params",
                                             "success", "status")}
     for i in indices:
@@ -92,9 +118,10 @@ def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
         model = draw_machine(sim, nominal, rng)
         task = draw_task(sim, rng)
         machine = virtual_plant(sim, model, rng, dt / tps, substeps)
-        plant = Plant(machine, n, dt, tps, substeps if machine.play > 0 else 1,
-                      config["simulation"]["reference_hold"], geometry)
-        sol = label_step.solve(task, model)
+        steps = plant_substeps(machine, substeps)
+        plant = Plant(machine, n, dt, tps, steps, config["simulation"]["reference_hold"],
+                      geometry, rollouts.get(Structure.of(machine, steps).key))
+        sol = label_step.solve(task, model, warm=guess)
         out["index"].append(int(i))
         out["burner"].append(burner_run(plant, *default, reference))
         out["task"].append([task.x_min, task.k_left, task.k_right])

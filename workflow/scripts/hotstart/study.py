@@ -12,7 +12,7 @@ import numpy as np
 from .ilc import ILCRun, ILCSettings, iterations_to_converge, run_ilc
 from .model import ModelParams
 from .ocp import ControlStep, CorrectionStep
-from .plant import Plant, PlantParams
+from .plant import Plant, PlantParams, Structure
 from .runfile import run_record
 from .runtime import config_hash
 from .tasks import Task, tasks_from_config
@@ -56,12 +56,18 @@ def pair_seed(pc: dict) -> list[int]:
     return [int(pc["seed"]), int(pc["system"]), int(pc["task_number"])]
 
 
-def make_plant(pc: dict) -> Plant:
-    """The simulated machine of a pair config."""
+def plant_structure(pc: dict) -> Structure:
+    """The rollout structure of a pair config's machine."""
+    return Structure.of(PlantParams.from_config(pc["machine"]),
+                        int(pc["simulation"]["substeps_per_tick"]))
+
+
+def make_plant(pc: dict, library: str | None = None) -> Plant:
+    """The simulated machine of a pair config; ``library``: its compiled rollout."""
     sim = pc["simulation"]
     return Plant(PlantParams.from_config(pc["machine"]), int(pc["N"]), float(pc["dt"]),
                  int(sim["ticks_per_sample"]), int(sim["substeps_per_tick"]), sim["reference_hold"],
-                 (float(pc["model"]["l1"]), float(pc["model"]["l2"])))
+                 (float(pc["model"]["l1"]), float(pc["model"]["l2"])), library)
 
 
 def make_steps(pc: dict, control_library: str | None = None,
@@ -70,17 +76,22 @@ def make_steps(pc: dict, control_library: str | None = None,
     ilc = pc["ilc"]
     args = (int(pc["N"]), float(pc["dt"]), int(ilc["model_substeps"]),
             int(ilc["ipopt_max_iter"]), float(ilc["ipopt_tol"]))
-    return (ControlStep(*args, library=control_library),
-            CorrectionStep(*args, library=correction_library))
+    dual = ilc["warm_start"] == "primal_dual"
+    return (ControlStep(*args, library=control_library, dual_warm_start=dual),
+            CorrectionStep(*args, library=correction_library, dual_warm_start=dual))
 
 
 def run_pair(pc: dict, control: ControlStep, correction: CorrectionStep,
-             init: tuple[np.ndarray, np.ndarray] | None = None) -> ILCRun:
-    """The ILC run of one pair: the benchmark, or hot-started from ``init`` = (p, theta_ref)."""
+             init: tuple[np.ndarray, np.ndarray] | None = None,
+             plant: Plant | None = None) -> ILCRun:
+    """The ILC run of one pair: the benchmark, or hot-started from ``init`` = (p, theta_ref).
+
+    ``plant``: the pair's machine (e.g. with a compiled rollout); built from ``pc`` if omitted.
+    """
     rng = np.random.default_rng(np.random.SeedSequence(pair_seed(pc)))
     return run_ilc(Task.from_dict(pc["task"]), ModelParams.from_dict(pc["model"]),
-                   make_plant(pc), control, correction, ILCSettings.from_config(pc["ilc"]),
-                   init, rng)
+                   plant or make_plant(pc), control, correction,
+                   ILCSettings.from_config(pc["ilc"]), init, rng)
 
 
 def converged_at(run: ILCRun, settings: ILCSettings) -> int | None:

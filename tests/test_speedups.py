@@ -1,0 +1,71 @@
+"""The speed-ups move no benchmark verdict: compiled rollouts and dual warm starts.
+
+Run on the benchmark runs only (never on hot-started validation runs): every one of the 72 pairs
+with the reference settings (IPOPT's own dual initialization, the rollout in CasADi's virtual
+machine) and with the study's (duals from the previous iteration, the compiled rollout).
+"""
+
+import copy
+
+import numpy as np
+import pytest
+
+from hotstart.ilc import ILCSettings
+from hotstart.ocp import ControlStep, CorrectionStep, compile_solver
+from hotstart.plant import compile_rollout
+from hotstart.study import (
+    converged_at,
+    make_plant,
+    make_steps,
+    pair_config,
+    plant_structure,
+    system_ids,
+    task_numbers,
+)
+
+
+@pytest.fixture(scope="module")
+def libraries(tmp_path_factory, config):
+    root = tmp_path_factory.mktemp("solvers")
+    n, dt = int(config["N"]), float(config["dt"])
+    libs = {}
+    for step in (ControlStep, CorrectionStep):
+        libs[step.name] = str(root / f"{step.name}.so")
+        compile_solver(step, libs[step.name], n, dt, int(config["ilc"]["model_substeps"]))
+    tps = int(config["simulation"]["ticks_per_sample"])
+    for s in system_ids(config):
+        structure = plant_structure(pair_config(config, s, 1))
+        libs.setdefault(structure.key, str(root / f"rollout_{structure.key}.so"))
+        compile_rollout(structure, libs[structure.key], dt / tps, n * tps)
+    return libs
+
+
+def test_speedups_move_no_benchmark_verdict(config, libraries):
+    from hotstart.study import run_pair
+
+    reference = copy.deepcopy(config)
+    reference["ilc"]["warm_start"] = "primal"
+    assert config["ilc"]["warm_start"] == "primal_dual"
+    settings = ILCSettings.from_config(config["ilc"])
+    fast = make_steps(pair_config(config, 1, 1), libraries["control_step"],
+                      libraries["correction_step"])
+    slow = make_steps(pair_config(reference, 1, 1), libraries["control_step"],
+                      libraries["correction_step"])
+    changed, worst = [], {"p": 0.0, "nu": 0.0, "J": 0.0}
+    for s in system_ids(config):
+        for t in task_numbers(config):
+            pc, pc_ref = pair_config(config, s, t), pair_config(reference, s, t)
+            new = run_pair(pc, *fast, plant=make_plant(pc, libraries[plant_structure(pc).key]))
+            old = run_pair(pc_ref, *slow, plant=make_plant(pc_ref))
+            if converged_at(new, settings) != converged_at(old, settings):
+                changed.append((s, t, converged_at(old, settings), converged_at(new, settings)))
+            for key, get in (("p", lambda r: [it.p for it in r.iterations]),
+                             ("nu", lambda r: r.nu())):
+                worst[key] = max(worst[key], float(np.abs(np.subtract(get(new), get(old))).max()))
+            worst["J"] = max(worst["J"], float(np.max(np.abs(np.subtract(new.J(), old.J()))
+                                                      / np.abs(old.J()))))
+    report = (f"72 benchmark runs: largest change of p {worst['p']:.2e} N m, of nu "
+              f"{worst['nu']:.2e}, of J {worst['J']:.2e} (relative)")
+    print(report)
+    assert not changed, f"verdicts moved (system, task, before, after): {changed}; {report}"
+    assert worst["p"] < 1e-5 and worst["nu"] < 1e-5 and worst["J"] < 1e-6, report
