@@ -19,6 +19,7 @@ include: "workflow/rules/direct.smk"
 include: "workflow/rules/burner.smk"
 include: "workflow/rules/hotstart.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/evidence.smk"
 
 
 rule all:

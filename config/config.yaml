@@ -174,6 +174,21 @@ network:
   threads: 2
 
 # The hot-started ILC runs (Sec. V): same budget and convergence rule as the benchmark.
-# "mean" is a diagnostic baseline that predicts the training pairs' mean p and theta_ref.
+# "mean" is a diagnostic baseline that predicts the training pairs' mean p and theta_ref;
+# "copy" the baseline without learning: the converged p and theta_ref of the most similar
+# training pair; "oracle" the ceiling: each pair's own converged p and theta_ref (it uses the
+# answer, so it is no method of the paper).
 hotstart:
-  methods: [direct, burner, mean]
+  methods: [direct, burner, mean, copy, oracle]
+
+# ---------------------------------------------------------------------------------------------
+# Evidence (`snakemake --cores 2 evidence`, not in `all`): fixed before any of its hot-start
+# results were seen.
+evidence:
+  split_seeds: [2022, 1, 2, 3, 4, 5, 6, 7, 8, 9]  # Table I over 10 splits (split/seed first)
+  fidelities: [approximate, plant, consistent]    # simulator variants of the burner-run method
+  precision_lams: [0.0, 0.1, 0.2, 0.35, 0.5, 0.75]  # (1 - lam) converged + lam benchmark
+  fraction_tasks: [4, 7, 14, 22]   # training tasks per training system: 10, 20, 40, 60% of 72
+  fraction_splits: 5               # splits per fraction: the first 5 split seeds
+  fidelity_machines: 20            # virtual machines of the label check
+  level: 0.95                      # Student-t intervals of the mean over splits

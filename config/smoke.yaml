@@ -21,3 +21,9 @@ simulator:
 network:
   epochs: 30
   batch_size: 16
+evidence:
+  split_seeds: [2022, 1]
+  precision_lams: [0.0, 0.5]
+  fraction_tasks: [1, 2, 3]
+  fraction_splits: 2
+  fidelity_machines: 2

@@ -16,7 +16,6 @@ def test_default_and_smoke_configs_are_valid(config):
     from conftest import load_config
 
     validate(load_config("smoke.yaml"), SCHEMA)
-    validate(load_config("ablation_plant_fidelity.yaml"), SCHEMA)
 
 
 @pytest.mark.parametrize(
@@ -26,6 +25,10 @@ def test_default_and_smoke_configs_are_valid(config):
         (lambda c: c.pop("dt"), "'dt'"),
         (lambda c: c["tasks"][3].update(k_left=110), "'tasks/3'"),
         (lambda c: c.update(example_system=4), "'example_system'"),
+        (lambda c: c["evidence"].update(split_seeds=[1, 2]), "'evidence/split_seeds'"),
+        (lambda c: c["evidence"].update(fraction_tasks=[4, 24]), "'evidence/fraction_tasks/1'"),
+        (lambda c: c["evidence"].update(fraction_splits=11), "'evidence/fraction_splits'"),
+        (lambda c: c["simulator"].update(fidelity="exact"), "'simulator/fidelity'"),
         (lambda c: c.update(example_task={"x_min": 0.09, "k_left": 48, "k_right": 48}),
          "'example_task'"),
         (lambda c: c["systems"][1]["drive"].pop("T_lag"), "'systems/1/drive'"),

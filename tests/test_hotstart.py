@@ -222,7 +222,8 @@ def test_predict_without_a_network_imports_neither_torch_nor_sklearn(tmp_path, c
         input={"dataset": str(tmp_path / "dataset.csv"),
                "theta_ref": str(tmp_path / "theta_ref.npz")},
         output={"out": str(out)}, log=[str(tmp_path / "predict.log")],
-        params={"split": split, "tasks": config["tasks"], "systems": [1, 2, 3]},
+        params={"split": split, "pairs": [[1, 1]], "tasks": config["tasks"],
+                "systems": [1, 2, 3]},
         wildcards={"method": "mean"})
     doc = __import__("json").loads(out.read_text())
     assert doc["pairs"][0]["p"] == [1.0, 2.0, 3.0, 4.0]

@@ -42,9 +42,10 @@ def test_dry_run_plans_one_job_per_pair(tmp_path):
     root = copy_workflow(tmp_path)
     counts = job_counts(snakemake(root, "-n", "--cores", "2").stdout)
     assert counts["benchmark_ilc"] == 72
-    assert counts["hotstart_ilc"] == 58 * 3  # direct, burner and the mean baseline
+    assert counts["hotstart_ilc"] == 58 * 5  # direct, burner, mean, copy and oracle
     assert counts["build_solver"] == 3  # control (RK4 x1 and x2) and correction step
-    assert counts["simulate"] == 4 and counts["predict"] == 3
+    assert counts["simulate"] == 4 and counts["predict"] == 5
+    assert counts["build_rollout"] == 2  # the fleet's structure and the simulator's
     for rule in ("benchmark_dataset", "split", "train_forest", "train_network", "table1"):
         assert counts[rule] == 1
 
@@ -52,7 +53,8 @@ def test_dry_run_plans_one_job_per_pair(tmp_path):
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory):
     root = copy_workflow(tmp_path_factory.mktemp("smoke"))
-    snakemake(root, "--cores", "2", "--configfile", "config/smoke.yaml")
+    snakemake(root, "all", "results/table1_evidence.csv", "--cores", "2", "--configfile",
+              "config/smoke.yaml")
     return root
 
 
@@ -88,27 +90,28 @@ def test_smoke_table1_and_diagnostics(smoke):
     split = json.loads((smoke / "results" / "split.json").read_text())
     assert len(split["train"]) == 4 and len(split["validation"]) == 8
     table = pd.read_csv(smoke / "results" / "table1.csv", dtype={"system": str})
-    assert set(table["method"]) == {"direct", "burner", "mean"}
+    assert set(table["method"]) == {"direct", "burner", "mean", "copy", "oracle"}
     assert set(table["metric"]) == {"iterations_saved", "initial_motion"}
     assert set(table["system"]) == {"1", "2", "3", "average", "pooled"}
-    assert len(table) == 3 * 2 * 5
+    assert len(table) == 5 * 2 * 5
     assert np.isfinite(table["value"]).all()
     assert table.loc[table["system"] == "pooled", "n_pairs"].eq(8).all()
     assert table.loc[table["system"] == "1", "n_pairs"].eq(4).all()  # system 1 is all validation
-    paper = table[(table["method"] != "mean") & table["system"].isin(["1", "2", "3", "average"])]
+    paper = table[table["method"].isin(["direct", "burner"])
+                  & table["system"].isin(["1", "2", "3", "average"])]
     assert paper["paper"].notna().all()
     assert "Burner-run" in (smoke / "results" / "table1.md").read_text()
     diag = pd.read_csv(smoke / "results" / "predictions.csv")
-    assert len(diag) == 4 * 8  # the benchmark initialization and the three methods
-    assert set(diag["method"]) == {"benchmark", "direct", "burner", "mean"}
+    assert len(diag) == 6 * 8  # the benchmark initialization and the five methods
+    assert set(diag["method"]) == {"benchmark", "direct", "burner", "mean", "copy", "oracle"}
     assert np.isfinite(diag[["p_error", "theta_ref_rmse", "first_max_nu"]].to_numpy()).all()
-    for method in ("direct", "burner", "mean"):
+    for method in ("direct", "burner", "mean", "copy", "oracle"):
         runs = sorted((smoke / "results" / "hotstart" / method).glob("sys*/task*.json"))
         assert len(runs) == 8
         rec = json.loads(runs[0].read_text())
         jsonschema.validate(rec, RUN_SCHEMA)
         assert rec["method"] == method
-    metrics = json.loads((smoke / "results" / "models" / "network.json").read_text())
+    metrics = json.loads((smoke / "results" / "models" / "network_approximate.json").read_text())
     assert metrics["real_train"] == 4 and metrics["simulated_holdout"] == 4
 
 
@@ -143,3 +146,52 @@ def test_restyling_a_figure_plans_figure_jobs_only(smoke, tmp_path):
     figures.write_text(figures.read_text() + "\n# a restyle\n")
     jobs = planned_jobs(copy)
     assert set(jobs) - {"all", "total"} == FIGURE_RULES, jobs
+
+
+def test_the_sweeps_default_split_is_table1(smoke):
+    """The evidence table of the default split holds the same Table I rows as table1."""
+    main = pd.read_csv(smoke / "results" / "table1.csv", dtype={"system": str})
+    sweep = pd.read_csv(smoke / "results" / "table1_evidence.csv", dtype={"system": str})
+    assert set(sweep["fidelity"].dropna()) == {"approximate", "plant", "consistent"}
+    keys = ["method", "metric", "system"]
+    for method in ("direct", "copy", "oracle"):
+        mine = sweep[sweep["method"] == method].set_index(keys)
+        theirs = main[main["method"] == method].set_index(keys)
+        pd.testing.assert_frame_equal(mine[theirs.columns], theirs, check_like=True)
+    burner = sweep[(sweep["method"] == "burner") & (sweep["fidelity"] == "approximate")]
+    pd.testing.assert_series_equal(burner.set_index(keys)["value"],
+                                   main[main["method"] == "burner"].set_index(keys)["value"])
+
+
+def test_oracle_repeats_the_benchmarks_last_experiment(smoke):
+    bench = json.loads((smoke / "results/benchmark/sys1/task02.json").read_text())
+    oracle = json.loads((smoke / "results/hotstart/oracle/sys1/task02.json").read_text())
+    for key in ("theta", "x_slider", "tau", "tau_ff", "theta_ref"):
+        assert oracle[key][0] == bench[key][-1], key
+    assert oracle["nu"][0] == bench["nu"][-1]
+
+
+def test_copy_predictions_name_their_donors(smoke):
+    doc = json.loads((smoke / "results" / "predictions" / "copy.json").read_text())
+    split = json.loads((smoke / "results" / "split.json").read_text())
+    train = {(d["system"], d["task"]) for d in split["train"]}
+    for entry in doc["pairs"]:
+        assert (entry["donor"]["system"], entry["donor"]["task"]) in train
+
+
+EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
+    "study_table": 6, "train_forest": 6, "train_network": 10, "simulate": 6, "predict": 21,
+    "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
+    "evidence_figure": 3, "build_solver": 4, "build_rollout": 2, "benchmark_ilc": 12,
+}
+
+
+def test_dry_run_of_evidence_plans_every_piece(tmp_path):
+    root = copy_workflow(tmp_path)
+    out = snakemake(root, "-n", "evidence", "--configfile", "config/smoke.yaml")
+    counts = job_counts(out.stdout)
+    for rule, n in EVIDENCE_JOBS.items():
+        assert counts[rule] == n, (rule, counts)
+    # 2 splits x 8 validation pairs x 5 methods, the fraction studies' direct and burner runs
+    # (2 splits x (10 + 6) pairs x 2), the segment and the mean (8 each), the oracle's pairs.
+    assert counts["hotstart_ilc"] == 80 + 64 + 16 + 10

@@ -25,28 +25,30 @@ rule simulate:
     """One shard of the randomized simulated set: virtual machines, burner runs, OCP labels."""
     input:
         control=ILC_SOLVERS["control"],
-        label=solver("control_step", config["simulator"]["ocp_substeps"]),
-        rollouts=SIMULATOR_ROLLOUTS,
-        code=library("simulator", "burner", "plant", "model", "tasks", "ocp", "codegen"),
+        label=label_solver,
+        rollouts=simulator_rollouts,
+        code=library(
+            "simulator", "burner", "plant", "model", "tasks", "ocp", "drive_ocp", "codegen"
+        ),
     output:
-        "results/simulated/shard{shard}.npz",
+        "results/simulated/{fidelity}/shard{shard}.npz",
     log:
-        "results/logs/simulate/shard{shard}.log",
+        "results/logs/simulate/{fidelity}_shard{shard}.log",
     benchmark:
-        "results/benchmarks/simulate/shard{shard}.tsv"
+        "results/benchmarks/simulate/{fidelity}_shard{shard}.tsv"
     conda:
         STUDY_ENV
     threads: 1
     resources:
         mem_mb=800,
     params:
-        config=SIMULATOR_CONFIG,
+        config=simulator_config,
     script:
         "../scripts/simulate.py"
 
 
 rule train_network:
-    """The two-legged network of Fig. 7 on the simulated set and the real training pairs."""
+    """The two-legged network of Fig. 7 on a simulated set and a study's real training pairs."""
     input:
         simulated=simulated_shards,
         burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
@@ -54,20 +56,20 @@ rule train_network:
         theta_ref="results/benchmark/theta_ref.npz",
         code=library("network", "burner_data", "training"),
     output:
-        model="results/models/network.pt",
-        curves="results/models/network_loss.csv",
-        metrics="results/models/network.json",
+        model="{study}/models/network_{fidelity}.pt",
+        curves="{study}/models/network_loss_{fidelity}.csv",
+        metrics="{study}/models/network_{fidelity}.json",
     log:
-        "results/logs/train_network.log",
+        "{study}/logs/train_network_{fidelity}.log",
     benchmark:
-        "results/benchmarks/train_network.tsv"
+        "{study}/benchmarks/train_network_{fidelity}.tsv"
     conda:
         STUDY_ENV
     threads: config["network"]["threads"]
     resources:
         mem_mb=2000,
     params:
-        split=SPLIT,
+        split=study_params,
         tasks=config["tasks"],
         systems=SYSTEMS,
         network=config["network"],
@@ -79,7 +81,9 @@ rule train_network:
 rule learning_curve:
     """Held-out loss against the size of the simulated set (not in `all`: it chose its size)."""
     input:
-        simulated=simulated_shards,
+        simulated=expand(
+            "results/simulated/{fidelity}/shard{shard}.npz", fidelity=FIDELITY, shard=SHARDS
+        ),
         burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
         dataset="results/benchmark/dataset.csv",
         theta_ref="results/benchmark/theta_ref.npz",

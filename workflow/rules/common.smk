@@ -1,4 +1,6 @@
+import functools
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -7,7 +9,7 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.config import check_config  # noqa: E402
-from hotstart.simulator import rollout_structures  # noqa: E402
+from hotstart.simulator import burner_method, method_fidelity, rollout_structures  # noqa: E402
 from hotstart.split import split_document  # noqa: E402
 from hotstart.study import (  # noqa: E402
     example_task_number,
@@ -34,11 +36,14 @@ SPLIT = split_document(config)  # a pure function of the config: every job is pl
 wildcard_constraints:
     system="|".join(str(s) for s in SYSTEMS),
     task="|".join(TASKS),
-    step="control_step|correction_step",
+    step="control_step|correction_step|drive_control_step",
     structure=r"d\d+_k\d+_[a-z_]+",
     substeps=r"\d+",
     shard=r"\d+",
-    method="|".join(config["hotstart"]["methods"]),
+    method=r"direct|burner(_[a-z]+)?|mean|copy|oracle|segment[0-9.]+",
+    study=r"results(/evidence/split\d+_k\d+)?",
+    fidelity="approximate|plant|consistent",
+    lam=r"[0-9.]+",
 
 
 def solver(step, substeps):
@@ -58,7 +63,6 @@ def rollout(structure):
 
 
 ROLLOUTS = {s: rollout(plant_structure(pair_config(config, s, 1))) for s in SYSTEMS}
-SIMULATOR_ROLLOUTS = [rollout(s) for s in rollout_structures(config)]
 
 
 def pair_rollout(wildcards):
@@ -87,15 +91,36 @@ def burner_pair(wildcards):
     return {k: v for k, v in pc.items() if k not in ("task", "task_number")}
 
 
-SIMULATOR_CONFIG = {
-    k: config[k] for k in ("N", "dt", "model", "ilc", "simulation", "simulator", "example_task")
-}
 SHARDS = list(range(int(config["simulator"]["shards"])))
+FIDELITY = config["simulator"]["fidelity"]  # the simulator of method "burner"
 
 
-def simulated_shards(wildcards=None):
-    """All shards of the simulated set."""
-    return expand("results/simulated/shard{shard}.npz", shard=SHARDS)
+def simulator_config(wildcards):
+    """The config parts a shard of the simulated set of one fidelity depends on."""
+    keys = ("N", "dt", "model", "ilc", "simulation", "example_task")
+    return {
+        **{k: config[k] for k in keys},
+        "simulator": {**config["simulator"], "fidelity": wildcards.fidelity},
+    }
+
+
+def simulated_shards(wildcards):
+    """All shards of the simulated set of a fidelity."""
+    return expand(
+        "results/simulated/{fidelity}/shard{shard}.npz", fidelity=wildcards.fidelity, shard=SHARDS
+    )
+
+
+def label_solver(wildcards):
+    """The compiled NLP of the simulated set's labels at a fidelity."""
+    step = "drive_control_step" if wildcards.fidelity == "consistent" else "control_step"
+    return solver(step, config["simulator"]["ocp_substeps"])
+
+
+def simulator_rollouts(wildcards):
+    """Compiled rollouts of the virtual machines at a fidelity."""
+    sim = {**config, "simulator": {**config["simulator"], "fidelity": wildcards.fidelity}}
+    return [rollout(s) for s in rollout_structures(sim)]
 
 
 def benchmark_pair(wildcards):
@@ -103,32 +128,162 @@ def benchmark_pair(wildcards):
     return pair_config(config, int(wildcards.system), int(wildcards.task))
 
 
+# Hot-start studies. A study is one split of the pairs into training and validation pairs, with
+# its own models, predictions, hot-started runs and Table I: "results" is the config's split;
+# "results/evidence/split{seed}_k{tasks}" one of the evidence sweep (tasks per training system).
 METHODS = list(config["hotstart"]["methods"])
-VALIDATION = [(d["system"], d["task"]) for d in SPLIT["validation"]]
+EVIDENCE = config["evidence"]
+DEFAULT_K = int(config["split"]["tasks_per_system"])
+SPLIT_METHODS = [  # what Table I over splits compares; fidelity variants of the burner run
+    "direct",
+    "copy",
+    *[burner_method(f, FIDELITY) for f in EVIDENCE["fidelities"]],
+    "oracle",
+]
+FRACTION_METHODS = ["direct", "burner"]
+SEGMENTS = [f"segment{lam:g}" for lam in EVIDENCE["precision_lams"] if lam > 0]
 
 
-def validation_runs(method):
-    """Run files of the validation pairs, in split order: benchmark or one hot-start method."""
+def study_dir(seed, k):
+    """The folder of the study with split seed ``seed`` and ``k`` training tasks per system."""
+    if int(seed) == int(config["split"]["seed"]) and int(k) == DEFAULT_K:
+        return "results"
+    return f"results/evidence/split{int(seed)}_k{int(k)}"
+
+
+@functools.lru_cache(maxsize=None)
+def study_split(study):
+    """The split document of a study folder."""
+    if study == "results":
+        return SPLIT
+    m = re.fullmatch(r"results/evidence/split(\d+)_k(\d+)", study)
+    if m is None:
+        raise ValueError(f"not a study folder: {study!r}")
+    seed, k = int(m[1]), int(m[2])
+    return split_document(
+        {**config, "split": {**config["split"], "seed": seed, "tasks_per_system": k}}
+    )
+
+
+def study_params(wildcards):
+    """The split of the study a job belongs to."""
+    return study_split(wildcards.study)
+
+
+def validation(study):
+    """Validation pairs of a study, in split order."""
+    return [(d["system"], d["task"]) for d in study_split(study)["validation"]]
+
+
+VALIDATION = validation("results")
+
+
+def run_file(study, method, system, task):
+    """A hot-started run; the oracle's runs are shared by every study (they need no split)."""
+    if method == "oracle":
+        study = "results"
+    return f"{study}/hotstart/{method}/sys{system}/task{int(task):02d}.json"
+
+
+def validation_runs(method, study="results"):
+    """Run files of a study's validation pairs, in split order: benchmark or one method."""
     if method == "benchmark":
-        return [f"results/benchmark/sys{s}/task{t:02d}.json" for s, t in VALIDATION]
-    return [f"results/hotstart/{method}/sys{s}/task{t:02d}.json" for s, t in VALIDATION]
+        return [f"results/benchmark/sys{s}/task{t:02d}.json" for s, t in validation(study)]
+    return [run_file(study, method, s, t) for s, t in validation(study)]
+
+
+def study_runs(study, methods):
+    """The run files a study's Table I reads: the benchmark's and each method's."""
+    return {
+        "benchmark": validation_runs("benchmark", study),
+        "hotstart": [run for m in methods for run in validation_runs(m, study)],
+    }
+
+
+def prediction_pairs(wildcards):
+    """The pairs a predictions document covers: every pair for the oracle, else validation."""
+    if wildcards.method == "oracle":
+        return [[s, t] for s in SYSTEMS for t in task_numbers(config)]
+    return [list(p) for p in validation(wildcards.study)]
 
 
 def predict_inputs(wildcards):
     """What a method's predictions are made from."""
-    if wildcards.method == "direct":
-        return {"model": "results/models/forest.joblib", "code": library("predict", "forest")}
-    if wildcards.method == "burner":
+    study, method = wildcards.study, wildcards.method
+    if method == "direct":
+        return {"model": f"{study}/models/forest.joblib", "code": library("predict", "forest")}
+    if method.startswith("burner"):
         return {
-            "model": "results/models/network.pt",
+            "model": f"{study}/models/network_{method_fidelity(method, FIDELITY)}.pt",
             "burner": expand("results/burner/sys{system}.csv", system=SYSTEMS),
             "code": library("predict", "network", "burner_data"),
+        }
+    if method.startswith("segment"):
+        return {
+            "benchmark": validation_runs("benchmark", study),
+            "code": library("predict", "evidence", "runfile"),
         }
     return {
         "dataset": "results/benchmark/dataset.csv",
         "theta_ref": "results/benchmark/theta_ref.npz",
-        "code": library("predict", "training"),
+        "code": library("predict", "training", "evidence"),
     }
+
+
+SPLIT_SEEDS = [int(s) for s in EVIDENCE["split_seeds"]]
+# The training-fraction curve: the first fraction_splits seeds at each fraction, all of the
+# split seeds at the default fraction (those studies are Table I over splits already).
+FRACTION_STUDIES = [
+    (int(k), seed)
+    for k in EVIDENCE["fraction_tasks"]
+    for seed in (SPLIT_SEEDS if int(k) == DEFAULT_K else SPLIT_SEEDS[: EVIDENCE["fraction_splits"]])
+]
+UNTRAINED_SYSTEMS = [s for s in SYSTEMS if s not in config["split"]["train_systems"]]
+
+
+def study_key(wildcards):
+    """Split seed and training tasks per system of a study."""
+    if wildcards.study == "results":
+        return {"seed": int(config["split"]["seed"]), "k": DEFAULT_K}
+    m = re.fullmatch(r"results/evidence/split(\d+)_k(\d+)", wildcards.study)
+    return {"seed": int(m[1]), "k": int(m[2])}
+
+
+def study_methods(wildcards):
+    """The methods of a study's evidence table: all of Table I over splits at the default
+    fraction, the paper's two approaches at the others."""
+    return SPLIT_METHODS if study_key(wildcards)["k"] == DEFAULT_K else FRACTION_METHODS
+
+
+def study_table_inputs(wildcards):
+    """Run files of a study's evidence table."""
+    return study_runs(wildcards.study, study_methods(wildcards))
+
+
+FIDELITY_ROLLOUTS = sorted(
+    {
+        rollout(s)
+        for f in ("approximate", "plant")
+        for s in rollout_structures({**config, "simulator": {**config["simulator"], "fidelity": f}})
+    }
+)
+
+
+def evidence_figure_inputs(wildcards):
+    """What an evidence figure is drawn from."""
+    return {
+        "table1_intervals": {
+            "rows": "results/evidence/table1_splits.csv",
+            "summary": "results/evidence/table1_summary.csv",
+        },
+        "precision_curve": {"table": "results/evidence/precision_curve.csv"},
+        "training_fraction": {"table": "results/evidence/training_fraction.csv"},
+    }[wildcards.name]
+
+
+def figure_name(wildcards):
+    """The figure a figure job draws."""
+    return wildcards.name
 
 
 FIGURES = [

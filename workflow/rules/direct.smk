@@ -1,18 +1,18 @@
 rule split:
-    """The training and validation pairs (paper Sec. V-A), as the workflow computed them."""
+    """The training and validation pairs of a study (paper Sec. V-A), as the workflow computed them."""
     output:
-        "results/split.json",
+        "{study}/split.json",
     log:
-        "results/logs/split.log",
+        "{study}/logs/split.log",
     benchmark:
-        "results/benchmarks/split.tsv"
+        "{study}/benchmarks/split.tsv"
     conda:
         STUDY_ENV
     threads: 1
     resources:
         mem_mb=200,
     params:
-        split=SPLIT,
+        split=study_params,
     script:
         "../scripts/split.py"
 
@@ -24,19 +24,19 @@ rule train_forest:
         theta_ref="results/benchmark/theta_ref.npz",
         code=library("forest", "training", "dataset"),
     output:
-        model="results/models/forest.joblib",
-        info="results/models/forest.json",
+        model="{study}/models/forest.joblib",
+        info="{study}/models/forest.json",
     log:
-        "results/logs/train_forest.log",
+        "{study}/logs/train_forest.log",
     benchmark:
-        "results/benchmarks/train_forest.tsv"
+        "{study}/benchmarks/train_forest.tsv"
     conda:
         STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
     params:
-        split=SPLIT,
+        split=study_params,
         tasks=config["tasks"],
         forest=config["forest"],
     script:

@@ -82,7 +82,7 @@ rule fig6_benchmark_ilc:
 rule fig7_network:
     """Fig. 7: the network's architecture, read from the saved weights."""
     input:
-        model="results/models/network.pt",
+        model=f"results/models/network_{FIDELITY}.pt",
         code=library("figures"),
     output:
         png=report(
@@ -110,7 +110,7 @@ rule fig8_hotstart:
         run=example_run,
         hotstart=expand(
             "results/hotstart/{method}/sys{system}/task{task}.json",
-            method=["direct", "burner"],
+            method=["direct", "burner", "oracle"],
             system=EXAMPLE_SYSTEM,
             task=EXAMPLE_TASK,
         ),
@@ -138,8 +138,8 @@ rule fig8_hotstart:
 rule network_loss:
     """The network's training and held-out loss per epoch."""
     input:
-        curves="results/models/network_loss.csv",
-        metrics="results/models/network.json",
+        curves=f"results/models/network_loss_{FIDELITY}.csv",
+        metrics=f"results/models/network_{FIDELITY}.json",
         code=library("figures"),
     output:
         png=report(

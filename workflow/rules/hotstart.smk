@@ -1,20 +1,22 @@
 rule predict:
-    """One method's hot-start p and theta_ref for every validation pair (no torch in ILC jobs)."""
+    """One method's hot-start p and theta_ref for a study's validation pairs (no torch in ILC
+    jobs)."""
     input:
         unpack(predict_inputs),
     output:
-        "results/predictions/{method}.json",
+        "{study}/predictions/{method}.json",
     log:
-        "results/logs/predict/{method}.log",
+        "{study}/logs/predict/{method}.log",
     benchmark:
-        "results/benchmarks/predict/{method}.tsv"
+        "{study}/benchmarks/predict/{method}.tsv"
     conda:
         STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
     params:
-        split=SPLIT,
+        split=study_params,
+        pairs=prediction_pairs,
         tasks=config["tasks"],
         systems=SYSTEMS,
     script:
@@ -26,16 +28,16 @@ rule hotstart_ilc:
     input:
         **ILC_SOLVERS,
         rollout=pair_rollout,
-        predictions="results/predictions/{method}.json",
+        predictions="{study}/predictions/{method}.json",
         code=library(
             "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
         ),
     output:
-        "results/hotstart/{method}/sys{system}/task{task}.json",
+        "{study}/hotstart/{method}/sys{system}/task{task}.json",
     log:
-        "results/logs/hotstart_ilc/{method}_sys{system}_task{task}.log",
+        "{study}/logs/hotstart_ilc/{method}_sys{system}_task{task}.log",
     benchmark:
-        "results/benchmarks/hotstart_ilc/{method}_sys{system}_task{task}.tsv"
+        "{study}/benchmarks/hotstart_ilc/{method}_sys{system}_task{task}.tsv"
     conda:
         STUDY_ENV
     threads: 1
@@ -50,8 +52,7 @@ rule hotstart_ilc:
 rule table1:
     """Table I: iterations saved and initial-motion improvement per method and system."""
     input:
-        benchmark=validation_runs("benchmark"),
-        hotstart=[run for m in METHODS for run in validation_runs(m)],
+        **study_runs("results", METHODS),
         code=library("table1", "runfile"),
     output:
         csv=report("results/table1.csv", caption="../report/table1.rst", category="Table I"),
@@ -68,6 +69,8 @@ rule table1:
     params:
         split=SPLIT,
         methods=METHODS,
+        fidelity=FIDELITY,
+        systems=SYSTEMS,
     script:
         "../scripts/table1.py"
 
@@ -75,9 +78,8 @@ rule table1:
 rule diagnostics:
     """Prediction errors next to first-iteration violation and iterations, per method and pair."""
     input:
+        **study_runs("results", METHODS),
         predictions=expand("results/predictions/{method}.json", method=METHODS),
-        benchmark=validation_runs("benchmark"),
-        hotstart=[run for m in METHODS for run in validation_runs(m)],
         dataset="results/benchmark/dataset.csv",
         code=library("diagnostics", "table1", "runfile"),
     output:

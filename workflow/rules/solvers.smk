@@ -1,7 +1,7 @@
 rule build_solver:
     """Compile the NLP of one ILC step (control or correction) to a shared library."""
     input:
-        code=library("model", "ocp", "codegen"),
+        code=library("model", "ocp", "drive_ocp", "codegen"),
     output:
         "results/solvers/{step}_rk{substeps}.so",
     log:
@@ -16,6 +16,8 @@ rule build_solver:
     params:
         N=config["N"],
         dt=config["dt"],
+        delay_ticks=config["simulator"]["plant_extras"]["delay_ticks"],
+        tps=config["simulation"]["ticks_per_sample"],
     script:
         "../scripts/build_solver.py"
 

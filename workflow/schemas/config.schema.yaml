@@ -78,7 +78,7 @@ $defs:
           cpr: {type: integer, minimum: 4, description: "counts per revolution"}
           noise_std: {$ref: "#/$defs/nonnegative", description: "angle noise before quantization [rad]"}
 required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems,
-           split, forest, simulator, network, hotstart]
+           split, forest, simulator, network, hotstart, evidence]
 properties:
   seed: {type: integer, minimum: 0}
   N: {type: integer, minimum: 10, description: "samples per task"}
@@ -171,7 +171,7 @@ properties:
       samples: {type: integer, minimum: 1}
       shards: {type: integer, minimum: 1}
       seed: {type: integer, minimum: 0}
-      fidelity: {enum: [approximate, plant]}
+      fidelity: {enum: [approximate, plant, consistent]}
       ocp_substeps: {type: integer, minimum: 1}
       relative_std:
         type: object
@@ -246,4 +246,36 @@ properties:
         type: array
         uniqueItems: true
         minItems: 1
-        items: {enum: [direct, burner, mean]}
+        items: {enum: [direct, burner, mean, copy, oracle]}
+  evidence:
+    type: object
+    additionalProperties: false
+    required: [split_seeds, fidelities, precision_lams, fraction_tasks, fraction_splits,
+               fidelity_machines, level]
+    properties:
+      split_seeds:
+        type: array
+        items: {type: integer, minimum: 0}
+        minItems: 1
+        uniqueItems: true
+        description: "seeds of the splits of Table I over splits; split/seed among them"
+      fidelities:
+        type: array
+        items: {enum: [approximate, plant, consistent]}
+        minItems: 1
+        uniqueItems: true
+      precision_lams:
+        type: array
+        items: {type: number, minimum: 0, maximum: 1}
+        minItems: 1
+        uniqueItems: true
+        description: "points (1 - lam) converged + lam benchmark of the precision curve"
+      fraction_tasks:
+        type: array
+        items: {type: integer, minimum: 1}
+        minItems: 1
+        uniqueItems: true
+        description: "training tasks per training system of the training-fraction curve"
+      fraction_splits: {type: integer, minimum: 1}
+      fidelity_machines: {type: integer, minimum: 1}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}

@@ -36,6 +36,17 @@ elif params.figure == "learning_curve":
     import pandas as pd
 
     fig = figures.learning_curve(pd.read_csv(inp.table))
+elif params.figure == "table1_intervals":
+    import pandas as pd
+
+    rows, summary = (pd.read_csv(path, dtype={"system": str, "fidelity": str}).fillna(
+        {"fidelity": ""}) for path in (inp.rows, inp.summary))
+    fig = figures.table1_intervals(rows, summary)
+elif params.figure in ("precision_curve", "training_fraction"):
+    import pandas as pd
+
+    table = pd.read_csv(inp.table, dtype={"fidelity": str}).fillna({"fidelity": ""})
+    fig = getattr(figures, params.figure)(table)
 else:
     raise ValueError(f"unknown figure {params.figure!r}")
 figures.save_figure(fig, *snakemake.output)  # noqa: F821

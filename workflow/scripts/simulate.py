@@ -12,6 +12,7 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from hotstart.burner import default_parameters  # noqa: E402
+from hotstart.drive_ocp import DriveControlStep  # noqa: E402
 from hotstart.model import ModelParams  # noqa: E402
 from hotstart.ocp import ControlStep  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
@@ -23,7 +24,13 @@ n, dt = int(config["N"]), float(config["dt"])
 sim = config["simulator"]
 default_step = ControlStep(n, dt, int(config["ilc"]["model_substeps"]),
                            library=snakemake.input.control)  # noqa: F821
-label_step = ControlStep(n, dt, int(sim["ocp_substeps"]), library=snakemake.input.label)  # noqa: F821
+if sim["fidelity"] == "consistent":  # labels on each machine's model with its drive
+    label_step = DriveControlStep(
+        n, dt, int(sim["ocp_substeps"]), library=snakemake.input.label,  # noqa: F821
+        delay_ticks=int(sim["plant_extras"]["delay_ticks"]),
+        ticks_per_sample=int(config["simulation"]["ticks_per_sample"]))
+else:
+    label_step = ControlStep(n, dt, int(sim["ocp_substeps"]), library=snakemake.input.label)  # noqa: F821
 default = default_parameters(default_step, ModelParams.from_dict(config["model"]),
                              Task.from_dict(config["example_task"]))
 indices = shard_indices(int(sim["samples"]), int(sim["shards"]),

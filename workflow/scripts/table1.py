@@ -17,6 +17,6 @@ for method in params.methods:
     paths = [p for p in inp.hotstart if f"/hotstart/{method}/" in p]
     hot[method] = {pair: load(path) for pair, path in zip(pairs, paths, strict=True)}
 table = table1(benchmark, hot)
-write_atomic(out.csv, table.to_csv(index=False, float_format="%.4g"))
+write_atomic(out.csv, table.to_csv(index=False, float_format="%.6g"))
 n_bench = sum(not r["converged"] for r in benchmark.values())
 write_atomic(out.md, markdown(table, n_bench))

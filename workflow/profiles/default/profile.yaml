@@ -2,3 +2,4 @@
 cores: 2
 printshellcmds: true
 rerun-incomplete: true
+scheduler: greedy  # the ILP scheduler costs CPU per job selection; greedy is as good here

@@ -78,6 +78,23 @@ def check_config(config: dict) -> None:
     if int(config["simulator"]["shards"]) > int(config["simulator"]["samples"]):
         raise ConfigError("config key 'simulator/shards': more shards than samples")
     check_integration_steps(config)
+    check_evidence(config)
+
+
+def check_evidence(config: dict) -> None:
+    """The evidence sweep: the default split among its splits, fractions the tasks allow."""
+    ev = config["evidence"]
+    if int(config["split"]["seed"]) not in [int(s) for s in ev["split_seeds"]]:
+        raise ConfigError(f"config key 'evidence/split_seeds': {ev['split_seeds']} must include "
+                          f"the default split's seed (split/seed = {config['split']['seed']})")
+    n_tasks = len(config["tasks"])
+    for i, k in enumerate(ev["fraction_tasks"]):
+        if int(k) >= n_tasks:
+            raise ConfigError(f"config key 'evidence/fraction_tasks/{i}': {k} training tasks per "
+                              f"system leave no validation task of the {n_tasks}")
+    if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
+        raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
+                          f"exceeds the {len(ev['split_seeds'])} split seeds")
 
 
 def check_integration_steps(config: dict) -> None:

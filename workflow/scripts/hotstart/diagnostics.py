@@ -25,7 +25,7 @@ def _relative_spread(p: np.ndarray, others: list[np.ndarray]) -> float:
 def prediction_rows(predictions: dict, hot: dict[tuple[int, int], dict],
                     benchmark: dict[tuple[int, int], dict],
                     converged_p: dict[tuple[int, int], np.ndarray] | None = None) -> list[dict]:
-    """One row per validation pair of one method (``predictions`` is its predict document).
+    """One row per pair of ``hot`` of one method (``predictions`` is its predict document).
 
     Errors are against the benchmark's last iteration (its converged p and theta_ref). For the
     burner-run method, ``p_change_other_burner`` is the largest relative change of the predicted
@@ -36,6 +36,8 @@ def prediction_rows(predictions: dict, hot: dict[tuple[int, int], dict],
     rows = []
     for entry in predictions["pairs"]:
         pair = (entry["system"], entry["task"])
+        if pair not in hot:  # a document may cover more pairs (the oracle's covers all)
+            continue
         bench, run = benchmark[pair], hot[pair]
         p_true = np.asarray(bench["p"][-1])
         theta_true = np.asarray(bench["theta_ref"][-1])

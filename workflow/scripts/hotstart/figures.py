@@ -207,12 +207,14 @@ def hotstart_comparison(runs: dict[str, dict]) -> plt.Figure:
     k = np.arange(1, n + 1)
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
     for i, (name, rec) in enumerate(runs.items()):
-        c = f"C{i}"
+        c, ls = (f"C{i}", "-") if name != "oracle" else ("0.45", "--")
+        if name == "oracle":
+            name = "oracle (ceiling: uses the answer)"
         conv = rec["iterations_to_converge"]
         label = f"{name} (converged at {conv})" if conv else f"{name} (not converged)"
-        axes[0].plot(k, rec["tau"][0], color=c, label=name)
-        axes[1].plot(k, np.asarray(rec["x_slider"][0]) * 1e3, color=c, label=name)
-        axes[2].plot(np.arange(1, rec["n_iterations"] + 1), rec["J"], "o-", color=c, ms=4,
+        axes[0].plot(k, rec["tau"][0], color=c, ls=ls, label=name)
+        axes[1].plot(k, np.asarray(rec["x_slider"][0]) * 1e3, color=c, ls=ls, label=name)
+        axes[2].plot(np.arange(1, rec["n_iterations"] + 1), rec["J"], "o", color=c, ls=ls, ms=4,
                      label=label)
     _constraint_markers(axes[1], task, n, color="C3", label="constraints")
     axes[0].set_xlabel("sample k")
@@ -242,4 +244,103 @@ def learning_curve(table) -> plt.Figure:
     ax.set_ylabel("loss after training")
     ax.set_title("Learning curve of the burner-run network")
     ax.legend(fontsize=7)
+    return fig
+
+
+METHOD_NAMES = {"direct": "direct", "burner": "burner-run", "copy": "copy (baseline)",
+                "mean": "mean (baseline)", "oracle": "oracle (ceiling)"}
+
+
+def method_label(method: str, fidelity: str = "") -> str:
+    """A method's name in figures, with the simulator fidelity of a burner-run variant."""
+    base = METHOD_NAMES.get(method.split("_")[0], method)
+    return f"{base}, {fidelity}" if method.startswith("burner") and fidelity else base
+
+
+def table1_intervals(rows, summary) -> plt.Figure:
+    """Each Table I cell over the splits: the split values, the mean and its 95% interval, and
+    the paper's value."""
+    metrics = [("iterations_saved", "iterations saved [%]"),
+               ("initial_motion", "initial-motion improvement [%]")]
+    systems = [s for s in summary["system"].unique()]
+    keys = summary[["method", "fidelity"]].drop_duplicates().values.tolist()
+    fig, axes = plt.subplots(len(metrics), 1, figsize=(max(7, 1.1 * len(keys) * len(systems) / 3),
+                                                       7), squeeze=False)
+    width = 0.8 / len(systems)
+    for ax, (metric, ylabel) in zip(axes[:, 0], metrics, strict=True):
+        for j, s in enumerate(systems):
+            for i, (method, fidelity) in enumerate(keys):
+                x = i + (j - (len(systems) - 1) / 2) * width
+                cell = rows[(rows.method == method) & (rows.fidelity == fidelity)
+                            & (rows.metric == metric) & (rows.system == s)]
+                row = summary[(summary.method == method) & (summary.fidelity == fidelity)
+                              & (summary.metric == metric) & (summary.system == s)]
+                if row.empty:
+                    continue
+                r = row.iloc[0]
+                ax.scatter(np.full(len(cell), x), cell["value"], s=6, color=f"C{j}", alpha=0.5,
+                           label=f"system {s}" if i == 0 else None)
+                if np.isfinite(r["ci_low"]):
+                    ax.errorbar(x, r["mean"], yerr=[[r["mean"] - r["ci_low"]],
+                                                    [r["ci_high"] - r["mean"]]],
+                                fmt="o", color=f"C{j}", ms=4, capsize=2)
+                if np.isfinite(r["paper"]):
+                    ax.plot(x, r["paper"], "k*", ms=7,
+                            label="paper" if (i, j) == (0, 0) else None)
+        ax.axhline(0, color="0.3", lw=0.8)
+        ax.set_xticks(range(len(keys)))
+        ax.set_xticklabels([method_label(m, f) for m, f in keys], rotation=20, ha="right",
+                           fontsize=7)
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7, ncol=len(systems) + 1, loc="lower left")
+    axes[0, 0].set_title("Table I over splits: split values (dots), mean and Student-t 95% "
+                         "interval (bars), the paper's value (star)")
+    fig.tight_layout()
+    return fig
+
+
+def precision_curve(table) -> plt.Figure:
+    """Iterations saved against initial-motion improvement (pooled): the segment of starts
+    between benchmark and converged, and every method of Table I."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    seg = table[table["kind"] == "segment"].sort_values("lam")
+    ax.plot(seg["initial_motion"], seg["iterations_saved"], "o-", color="0.4",
+            label="segment (1 - lam) converged + lam benchmark")
+    for _, r in seg.iterrows():
+        ax.annotate(f"{r['lam']:g}", (r["initial_motion"], r["iterations_saved"]), fontsize=7,
+                    xytext=(3, 3), textcoords="offset points")
+    methods = table[table["kind"] == "method"]
+    for i, (_, r) in enumerate(methods.iterrows()):
+        ax.plot(r["initial_motion"], r["iterations_saved"], "s", color=f"C{i}",
+                label=method_label(r["method"], r["fidelity"]))
+    ax.axhline(0, color="0.3", lw=0.8)
+    ax.axvline(0, color="0.3", lw=0.8)
+    ax.set_xlabel("initial-motion improvement [%] (pooled)")
+    ax.set_ylabel("iterations saved [%] (pooled)")
+    ax.set_title("How precise must a hot start be? (default split, validation pairs)")
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    return fig
+
+
+def training_fraction(table) -> plt.Figure:
+    """Table I's average (and system-1-alone) values against the training fraction."""
+    metrics = [("iterations_saved", "iterations saved [%]"),
+               ("initial_motion", "initial-motion improvement [%]")]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    for ax, (metric, ylabel) in zip(axes, metrics, strict=True):
+        block = table[table["metric"] == metric]
+        for i, ((method, scope), b) in enumerate(block.groupby(["method", "scope"], sort=False)):
+            b = b.sort_values("fraction")
+            ls = "-" if scope == "validation pairs (average)" else "--"
+            ax.errorbar(100 * b["fraction"], b["mean"],
+                        yerr=[b["mean"] - b["ci_low"], b["ci_high"] - b["mean"]],
+                        color=f"C{i // 2}", ls=ls, marker="o", ms=4, capsize=2,
+                        label=f"{method_label(method)}: {scope}")
+        ax.axhline(0, color="0.3", lw=0.8)
+        ax.set_xlabel("training pairs [% of all pairs]")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=6.5)
+    fig.suptitle("How much training data? Mean over splits and Student-t 95% interval")
+    fig.tight_layout()
     return fig

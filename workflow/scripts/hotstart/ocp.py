@@ -122,21 +122,6 @@ def cosine_guess(n: int, dt: float) -> np.ndarray:
     return np.vstack([theta, omega])
 
 
-def _solve_with_retry(solver: ca.Function, guesses: list[np.ndarray],
-                      **kw) -> tuple[dict, SolveInfo]:
-    """Solve from the first guess; on failure retry once from the second (cold solver only)."""
-    attempts = 0
-    for x0 in guesses[:2]:
-        attempts += 1
-        sol = solver(x0=x0, **kw)
-        stats = solver.stats()
-        if stats["success"]:
-            break
-    info = SolveInfo(str(stats.get("return_status", "unknown")), bool(stats["success"]),
-                     int(stats.get("iter_count", -1)), attempts)
-    return sol, info
-
-
 class _Solvers:
     """One NLP's IPOPT instances: cold (IPOPT's initialization) and, if enabled, dual-warm."""
 
@@ -316,12 +301,13 @@ class CorrectionStep:
                                   info=info, warm=start)
 
 
-def compile_solver(step: type[ControlStep] | type[CorrectionStep], library: str, n: int, dt: float,
-                   substeps: int = 1, compiler: str | None = None, flags: str = "-O1") -> None:
+def compile_solver(step: type, library: str, n: int, dt: float, substeps: int = 1,
+                   compiler: str | None = None, flags: str = "-O1", **structure) -> None:
     """Generate the C code of a step's NLP (with derivatives) and compile it to ``library``.
 
     The shared library is loaded by ``step(..., library=library)``; it holds the model functions
-    only, so IPOPT options stay free at load time.
+    only, so IPOPT options stay free at load time. ``structure``: further constructor arguments
+    that shape the NLP (e.g. the drive delay of ``DriveControlStep``).
     """
-    solver = ca.nlpsol(step.name, "ipopt", step(n, dt, substeps, library=None).nlp())
+    solver = ca.nlpsol(step.name, "ipopt", step(n, dt, substeps, library=None, **structure).nlp())
     compile_c(solver.generate_dependencies, library, compiler, flags)

@@ -58,3 +58,38 @@ def predict_mean(p_train: np.ndarray, theta_train: np.ndarray,
     k = len(pairs)
     return _document("mean", pairs, np.tile(p_train.mean(axis=0), (k, 1)),
                      np.tile(theta_train.mean(axis=0), (k, 1)))
+
+
+def predict_oracle(p_conv: np.ndarray, theta_conv: np.ndarray,
+                   pairs: list[tuple[int, int]]) -> dict:
+    """The ceiling: every pair's own benchmark's converged p and theta_ref (it uses the answer)."""
+    return _document("oracle", pairs, p_conv, theta_conv)
+
+
+def predict_copy(p_train: np.ndarray, theta_train: np.ndarray, train: list[tuple[int, int]],
+                 pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
+    """The baseline without learning: the converged p and theta_ref of the most similar
+    training pair (``evidence.copy_donor``); each entry names its donor."""
+    from .evidence import copy_donor
+
+    index = {pair: i for i, pair in enumerate(train)}
+    donors = [copy_donor(pair, train, tasks) for pair in pairs]
+    rows = [index[d] for d in donors]
+    doc = _document("copy", pairs, p_train[rows], theta_train[rows])
+    for entry, (s, t) in zip(doc["pairs"], donors, strict=True):
+        entry["donor"] = {"system": int(s), "task": int(t)}
+    return doc
+
+
+def predict_segment(method: str, first: tuple[np.ndarray, np.ndarray],
+                    last: tuple[np.ndarray, np.ndarray], pairs: list[tuple[int, int]],
+                    lam: float) -> dict:
+    """Starts on the segment (1 - lam) converged + lam benchmark initialization, per pair.
+
+    ``first`` and ``last``: (p, theta_ref) arrays (pairs x ...) of the benchmark's first and last
+    iterations.
+    """
+    from .evidence import segment_start
+
+    p, theta = segment_start(first, last, lam)
+    return _document(method, pairs, p, theta)

@@ -5,7 +5,10 @@ Each sample is a different virtual machine: P-hat's parameters perturbed with no
 rigs' known PID. Its input is its own burner run; its label is one control step (alpha = 0) on
 its own model, for a task drawn from the task ranges. The default (``approximate``) simulator has
 the approximate model's structure only, no drive lag or delay, no play, no quantization: the
-sim-to-real gap of the paper. ``plant`` fidelity adds those, drawn around configured means.
+sim-to-real gap of the paper. ``plant`` fidelity adds those to the burner runs, drawn around
+configured means, but keeps the labels of the model without them; ``consistent`` has the same
+machines and burner runs, and labels from a control step on each machine's own model with its
+drive lag and delay (``drive_ocp``), constrained on the slider position the rig measures.
 
 Sample i uses the stream SeedSequence([simulator.seed, i]), so the set does not depend on how
 it is sharded.
@@ -18,6 +21,7 @@ import dataclasses
 import numpy as np
 
 from .burner import burner_run
+from .drive_ocp import DriveControlStep
 from .model import ModelParams
 from .ocp import ControlStep
 from .plant import Plant, PlantParams, Structure
@@ -89,7 +93,7 @@ def rollout_structures(config: dict) -> list[Structure]:
                       int(sim["plant_extras"]["cpr"]) > 0)]
 
 
-def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
+def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep | DriveControlStep,
                      default: tuple[np.ndarray, np.ndarray],
                      rollouts: dict[str, str] | None = None) -> dict[str, np.ndarray]:
     """Burner runs, tasks, labels (p, theta_ref), parameters and solve status of the samples.
@@ -107,10 +111,7 @@ def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
     nominal = ModelParams.from_dict(config["model"])
     reference = Task.from_dict(config["example_task"])
     geometry = (nominal.l1, nominal.l2)
-    # Every label solve starts from the primal and dual solution of the reference task on P-hat:
-    # the same guess for every sample, so the set still does not depend on the sharding.
-    start = label_step.solve(reference, nominal)
-    guess = start.warm if start.info.success else None
+    consistent = sim["fidelity"] == "consistent"
     out: dict[str, list] = {k: [] for k in ("index", "burner", "task", "p", "theta_ref", "params",
                                             "success", "status")}
     for i in indices:
@@ -121,7 +122,12 @@ def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
         steps = plant_substeps(machine, substeps)
         plant = Plant(machine, n, dt, tps, steps, config["simulation"]["reference_hold"],
                       geometry, rollouts.get(Structure.of(machine, steps).key))
-        sol = label_step.solve(task, model, warm=guess)
+        # Each label from the cold guess: a warm start from the reference task's solution was
+        # tried and found a worse local optimum for 1 sample in 1000 (E 16045 against 3318).
+        if consistent:  # the feedforward that makes this machine meet the measured task
+            sol = label_step.solve(task, machine, geometry=geometry)
+        else:
+            sol = label_step.solve(task, model)
         out["index"].append(int(i))
         out["burner"].append(burner_run(plant, *default, reference))
         out["task"].append([task.x_min, task.k_left, task.k_right])
@@ -133,3 +139,14 @@ def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep,
     arrays = {k: np.asarray(v) for k, v in out.items()}
     arrays["param_names"] = np.array([*PERTURBED, "tau_c", "f_c"])
     return arrays
+
+
+def burner_method(fidelity: str, default: str) -> str:
+    """The hot-start method of the burner-run approach with a simulator of ``fidelity``:
+    ``burner`` at the study's default fidelity, else ``burner_<fidelity>``."""
+    return "burner" if fidelity == default else f"burner_{fidelity}"
+
+
+def method_fidelity(method: str, default: str) -> str:
+    """Inverse of ``burner_method``."""
+    return default if method == "burner" else method.removeprefix("burner_")

@@ -26,6 +26,11 @@ PAPER = {  # Table I of the paper, percent, by system id and "average"
 METRICS = ("iterations_saved", "initial_motion")
 
 
+def paper_method(method: str) -> str:
+    """The paper's approach a method belongs to (every simulator variant of ``burner``)."""
+    return "burner" if method.startswith("burner") else method
+
+
 def iterations(record: dict) -> int:
     """Iterations to converge, budget + 1 when the run did not converge."""
     it = record["iterations_to_converge"]
@@ -73,7 +78,7 @@ def table1(benchmark: dict[tuple[int, int], dict],
             per_system[s] = (_saved([runs[p] for p in mine], [benchmark[p] for p in mine]), mine)
         pooled = _saved([runs[p] for p in pairs], [benchmark[p] for p in pairs])
         for metric in METRICS:
-            paper = PAPER.get((method, metric))
+            paper = PAPER.get((paper_method(method), metric))
             for s in systems:
                 values, mine = per_system[s]
                 rows.append({"method": method, "metric": metric, "system": str(s),
@@ -95,7 +100,8 @@ def table1(benchmark: dict[tuple[int, int], dict],
 
 def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
     """Table I as the paper lays it out, ours beside the paper's in each cell."""
-    names = {"direct": "Direct", "burner": "Burner-run", "mean": "Mean (baseline)"}
+    names = {"direct": "Direct", "burner": "Burner-run", "mean": "Mean (baseline)",
+             "copy": "Copy (baseline)", "oracle": "Oracle (ceiling)"}
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
     cols = list(table["system"].unique())
     head = ["", *[f"Sys. {c}" if c.isdigit() else c.capitalize() for c in cols]]

@@ -10,18 +10,18 @@ from .dataset import theta_ref_key
 P_COLUMNS = ["p1", "p2", "p3", "p4"]
 
 
-def converged_targets(table: pd.DataFrame, refs, pairs: list[tuple[int, int]]
-                      ) -> tuple[np.ndarray, np.ndarray]:
+def converged_targets(table: pd.DataFrame, refs, pairs: list[tuple[int, int]],
+                      require_converged: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Last-iteration p (n x 4) and theta_ref (n x N) of ``pairs`` from the benchmark dataset.
 
-    Raises ValueError naming a pair whose benchmark run failed or did not converge: its last
-    iteration is no good control parameter to learn from.
+    Raises ValueError naming a pair whose benchmark run failed or did not converge (its last
+    iteration is no good control parameter to learn from), unless ``require_converged`` is off.
     """
     rows = table.set_index(["system", "task"])
     p, theta = [], []
     for system, task in pairs:
         row = rows.loc[(system, task)]
-        if not bool(row["converged"]):
+        if require_converged and not bool(row["converged"]):
             raise ValueError(f"training pair system {system} task {task:02d}: its benchmark run "
                              "did not converge")
         p.append(row[P_COLUMNS].to_numpy(dtype=float))

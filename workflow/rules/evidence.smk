@@ -1,0 +1,210 @@
+# Evidence beyond one Table I (not in `all`): `snakemake --cores 2 evidence`, or one of its
+# sub-targets evidence_precision, evidence_splits, evidence_fidelity, evidence_fraction.
+
+
+rule study_table:
+    """Table I of one study (split) for the methods the evidence compares."""
+    input:
+        unpack(study_table_inputs),
+        code=library("table1", "runfile", "simulator"),
+    output:
+        "{study}/table1_evidence.csv",
+    log:
+        "{study}/logs/table1_evidence.log",
+    benchmark:
+        "{study}/benchmarks/table1_evidence.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        split=study_params,
+        methods=study_methods,
+        key=study_key,
+        fidelity=FIDELITY,
+    script:
+        "../scripts/study_table.py"
+
+
+rule table1_splits:
+    """Table I over the evidence splits: every split's rows, and mean, spread and interval."""
+    input:
+        tables=[f"{study_dir(seed, DEFAULT_K)}/table1_evidence.csv" for seed in SPLIT_SEEDS],
+        code=library("evidence"),
+    output:
+        rows="results/evidence/table1_splits.csv",
+        summary=report(
+            "results/evidence/table1_summary.csv",
+            caption="../report/table1_summary.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/table1_summary.md",
+    log:
+        "results/logs/table1_splits.log",
+    benchmark:
+        "results/benchmarks/table1_splits.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        level=EVIDENCE["level"],
+    script:
+        "../scripts/table1_splits.py"
+
+
+rule precision_curve:
+    """Iterations saved against initial motion for starts between benchmark and converged."""
+    input:
+        benchmark=validation_runs("benchmark"),
+        segments=[run for m in ["oracle", *SEGMENTS] for run in validation_runs(m)],
+        table="results/table1_evidence.csv",
+        mean="results/table1.csv",
+        code=library("evidence", "table1", "runfile"),
+    output:
+        report(
+            "results/evidence/precision_curve.csv",
+            caption="../report/precision_curve.rst",
+            category="Evidence",
+        ),
+    log:
+        "results/logs/precision_curve.log",
+    benchmark:
+        "results/benchmarks/precision_curve.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        split=SPLIT,
+        lams=EVIDENCE["precision_lams"],
+    script:
+        "../scripts/precision_curve.py"
+
+
+rule training_fraction:
+    """Table I against the number of training tasks per training system."""
+    input:
+        tables=[f"{study_dir(seed, k)}/table1_evidence.csv" for k, seed in FRACTION_STUDIES],
+        code=library("evidence"),
+    output:
+        report(
+            "results/evidence/training_fraction.csv",
+            caption="../report/training_fraction.rst",
+            category="Evidence",
+        ),
+    log:
+        "results/logs/training_fraction.log",
+    benchmark:
+        "results/benchmarks/training_fraction.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        level=EVIDENCE["level"],
+        n_pairs=len(SYSTEMS) * len(TASKS),
+        untrained=UNTRAINED_SYSTEMS,
+    script:
+        "../scripts/training_fraction.py"
+
+
+rule fidelity_labels:
+    """Do the simulator's labels agree with its machines? The label check of each fidelity."""
+    input:
+        **ILC_SOLVERS,
+        label=solver("control_step", config["simulator"]["ocp_substeps"]),
+        drive=solver("drive_control_step", config["simulator"]["ocp_substeps"]),
+        rollouts=FIDELITY_ROLLOUTS,
+        code=library(
+            "fidelity", "drive_ocp", "simulator", "ilc", "ocp", "plant", "model", "codegen"
+        ),
+    output:
+        rows="results/evidence/fidelity_labels.csv",
+        summary=report(
+            "results/evidence/fidelity_summary.csv",
+            caption="../report/fidelity_summary.rst",
+            category="Evidence",
+        ),
+    log:
+        "results/logs/fidelity_labels.log",
+    benchmark:
+        "results/benchmarks/fidelity_labels.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        config={k: config[k] for k in ("N", "dt", "model", "ilc", "simulation", "simulator")},
+        machines=EVIDENCE["fidelity_machines"],
+    script:
+        "../scripts/fidelity_labels.py"
+
+
+rule evidence_figure:
+    """A figure of the evidence: Table I's intervals, the precision curve, the fraction curve."""
+    input:
+        unpack(evidence_figure_inputs),
+        code=library("figures"),
+    output:
+        png=report(
+            "results/evidence/{name}.png",
+            caption="../report/{name}.rst",
+            category="Evidence",
+        ),
+        pdf="results/evidence/{name}.pdf",
+    log:
+        "results/logs/evidence_figure/{name}.log",
+    benchmark:
+        "results/benchmarks/evidence_figure/{name}.tsv"
+    wildcard_constraints:
+        name="table1_intervals|precision_curve|training_fraction",
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+    params:
+        figure=figure_name,
+    script:
+        "../scripts/figure.py"
+
+
+rule evidence_precision:
+    """Sub-target: the precision curve with every method on it."""
+    input:
+        expand("results/evidence/precision_curve.{ext}", ext=["csv", "png", "pdf"]),
+
+
+rule evidence_splits:
+    """Sub-target: Table I over the splits, with intervals."""
+    input:
+        "results/evidence/table1_splits.csv",
+        "results/evidence/table1_summary.md",
+        expand("results/evidence/table1_intervals.{ext}", ext=["png", "pdf"]),
+
+
+rule evidence_fidelity:
+    """Sub-target: the label check of the simulator fidelities."""
+    input:
+        "results/evidence/fidelity_summary.csv",
+
+
+rule evidence_fraction:
+    """Sub-target: the training-fraction curve."""
+    input:
+        expand("results/evidence/training_fraction.{ext}", ext=["csv", "png", "pdf"]),
+
+
+rule evidence:
+    """Everything of the evidence: precision curve, splits, fidelity check, fraction curve."""
+    input:
+        rules.evidence_precision.input,
+        rules.evidence_splits.input,
+        rules.evidence_fidelity.input,
+        rules.evidence_fraction.input,

@@ -1,0 +1,119 @@
+"""Evidence beyond one Table I: baselines, the precision curve and Table I over splits.
+
+- The copy baseline: a validation pair starts from the converged (p, theta_ref) of its most
+  similar training pair; no learning.
+- The oracle: a pair starts from its own benchmark's converged (p, theta_ref), the ceiling of
+  what a hot start can give this ILC (it uses the answer).
+- The precision segment: starts (1 - lam) converged + lam benchmark initialization, consistent
+  by construction (a real OCP solution moved toward the right one).
+- Table I over many splits: mean, standard deviation and a Student-t 95% interval per cell.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+TASK_KEYS = ("x_min", "k_left", "k_right")
+Pair = tuple[int, int]
+
+
+def task_scale(tasks: list[dict]) -> np.ndarray:
+    """Range of each task parameter over the task list (1 where it does not vary)."""
+    x = np.array([[t[k] for k in TASK_KEYS] for t in tasks], dtype=float)
+    span = x.max(axis=0) - x.min(axis=0)
+    return np.where(span > 0, span, 1.0)
+
+
+def copy_donor(pair: Pair, train: list[Pair], tasks: list[dict]) -> Pair:
+    """The training pair a validation pair copies its (p, theta_ref) from.
+
+    The same task on a training machine if there is one; otherwise the task nearest in
+    (x_min, k_left, k_right), each scaled by its range over the task list. Ties go to the pair's
+    own machine, then to the lowest system id, then to the lowest task number.
+    """
+    if not train:
+        raise ValueError("the copy baseline needs at least one training pair")
+    system, task = pair
+    scale = task_scale(tasks)
+    here = np.array([tasks[task - 1][k] for k in TASK_KEYS], dtype=float) / scale
+
+    def rank(donor: Pair) -> tuple:
+        there = np.array([tasks[donor[1] - 1][k] for k in TASK_KEYS], dtype=float) / scale
+        distance = 0.0 if donor[1] == task else float(np.linalg.norm(there - here))
+        return (donor[1] != task, round(distance, 12), donor[0] != system, donor[0], donor[1])
+
+    return min(train, key=rank)
+
+
+def segment_start(first: tuple[np.ndarray, np.ndarray], last: tuple[np.ndarray, np.ndarray],
+                  lam: float) -> tuple[np.ndarray, np.ndarray]:
+    """(p, theta_ref) = (1 - lam) * last + lam * first, for both (lam = 0: the oracle)."""
+    return tuple((1 - lam) * np.asarray(b, dtype=float) + lam * np.asarray(a, dtype=float)
+                 for a, b in zip(first, last, strict=True))
+
+
+def t_interval(values, level: float = 0.95) -> tuple[float, float, float, float]:
+    """(mean, standard deviation, low, high): Student-t interval of the mean over splits.
+
+    NaN values (a cell without pairs) are left out; with fewer than two values the spread and
+    the interval are NaN.
+    """
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return (np.nan,) * 4
+    mean = float(v.mean())
+    if v.size < 2:
+        return mean, np.nan, np.nan, np.nan
+    sd = float(v.std(ddof=1))
+    half = float(stats.t.ppf(0.5 + level / 2, v.size - 1)) * sd / np.sqrt(v.size)
+    return mean, sd, mean - half, mean + half
+
+
+def summarize(rows: pd.DataFrame, level: float = 0.95) -> pd.DataFrame:
+    """One row per method x fidelity x metric x system over the splits in ``rows``.
+
+    ``rows``: the tidy per-split tables (columns split_seed, method, fidelity, metric, system,
+    value, paper, n_pairs, n_not_converged).
+    """
+    out = []
+    keys = ["method", "fidelity", "metric", "system"]
+    for key, block in rows.groupby(keys, sort=False):
+        mean, sd, lo, hi = t_interval(block["value"], level)
+        out.append({**dict(zip(keys, key, strict=True)), "mean": mean, "std": sd,
+                    "ci_low": lo, "ci_high": hi, "interval": f"t, {level:.0%}",
+                    "n_splits": int(block["value"].notna().sum()),
+                    "n_not_converged": int(block["n_not_converged"].sum()),
+                    "paper": float(block["paper"].iloc[0])})
+    return pd.DataFrame(out)
+
+
+def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
+    """The summary as a Markdown table: mean [95% interval] per cell, the paper's in brackets."""
+    names = {"direct": "Direct", "burner": "Burner-run", "copy": "Copy (baseline)",
+             "oracle": "Oracle (ceiling)", "mean": "Mean (baseline)"}
+    labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
+    head = ["method (fidelity): metric",
+            *[f"Sys. {s}" if s.isdigit() else s.capitalize() for s in systems], "splits"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for (method, fidelity, metric), block in summary.groupby(["method", "fidelity", "metric"],
+                                                            sort=False):
+        cells = []
+        for s in systems:
+            row = block[block["system"] == s]
+            if row.empty:
+                cells.append("")
+                continue
+            r = row.iloc[0]
+            paper = "" if np.isnan(r["paper"]) else f" ({r['paper']:.0f})"
+            ci = "" if np.isnan(r["ci_low"]) else f" [{r['ci_low']:.0f}, {r['ci_high']:.0f}]"
+            cells.append(f"{r['mean']:.0f}{ci}{paper}")
+        fid = f" ({fidelity})" if isinstance(fidelity, str) and fidelity else ""
+        n = int(block["n_splits"].max())
+        lines.append(f"| {names.get(method, method)}{fid}: {labels[metric]} | "
+                     + " | ".join(cells) + f" | {n} |")
+    lines += ["", "Percent: mean over splits [Student-t 95% interval of the mean], the paper's "
+              "value in brackets."]
+    return "\n".join(lines) + "\n"

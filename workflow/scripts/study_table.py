@@ -1,0 +1,26 @@
+"""Rule study_table: Table I of one study (split) for the methods the evidence compares."""
+
+from hotstart.runtime import limit_threads, redirect_log
+
+redirect_log(snakemake.log[0])  # noqa: F821
+limit_threads(snakemake.threads)  # noqa: F821
+
+from hotstart.runfile import load  # noqa: E402
+from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.simulator import method_fidelity  # noqa: E402
+from hotstart.table1 import table1  # noqa: E402
+
+inp, params = snakemake.input, snakemake.params  # noqa: F821
+pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
+benchmark = {pair: load(path) for pair, path in zip(pairs, inp.benchmark, strict=True)}
+hot = {}
+for method in params.methods:
+    paths = [p for p in inp.hotstart if f"/hotstart/{method}/" in p]
+    hot[method] = {pair: load(path) for pair, path in zip(pairs, paths, strict=True)}
+table = table1(benchmark, hot)
+table.insert(0, "tasks_per_system", int(params.key["k"]))
+table.insert(0, "split_seed", int(params.key["seed"]))
+table.insert(3, "fidelity", [method_fidelity(m, params.fidelity) if m.startswith("burner")
+                             else "" for m in table["method"]])
+table["method"] = ["burner" if m.startswith("burner") else m for m in table["method"]]
+write_atomic(snakemake.output[0], table.to_csv(index=False, float_format="%.6g"))  # noqa: F821
