@@ -1,7 +1,8 @@
 """Per-rule job times and peak memory of the last workflow run, against the speed targets.
 
 Usage: python benchmarks/stage_times.py [results]
-Reads Snakemake's benchmark files (results/benchmarks), the ILC run times the ILC jobs log
+Reads Snakemake's benchmark files (results/benchmarks, and results/evidence/*/benchmarks for the
+evidence sweep's other splits), the ILC run times the ILC jobs log
 (results/logs) and the simulated set's size. Prints, per rule: jobs, summed, median and longest
 job seconds and peak resident memory (max_rss, MB); then each target with hit or miss (medians).
 The wall time of a stage on 2 cores is about its summed seconds / 2 for rules with many jobs.
@@ -20,14 +21,24 @@ ILC_RULES = ("benchmark_ilc", "hotstart_ilc")
 NETWORK_RULES = ("train_network", "learning_curve")
 
 
-def job_table(root: Path) -> pd.DataFrame:
+def rule_of(rel: Path) -> str:
+    """The rule of a benchmark file: its folder, or its name without a fidelity suffix."""
+    if len(rel.parts) > 1:
+        return rel.parts[0]
+    return re.sub(r"_(approximate|plant|consistent)$", "", rel.stem)
+
+
+def job_table(root: Path, evidence: bool = False) -> pd.DataFrame:
+    """Every job's seconds and peak memory: the study's (results/benchmarks), or the evidence
+    studies' (results/evidence/*/benchmarks)."""
+    folders = sorted(root.glob("evidence/*/benchmarks")) if evidence else [root / "benchmarks"]
     rows = []
-    for path in sorted((root / "benchmarks").rglob("*.tsv")):
-        rel = path.relative_to(root / "benchmarks")
-        t = pd.read_csv(path, sep="\t")
-        rows.append({"rule": rel.parts[0] if len(rel.parts) > 1 else rel.stem,
-                     "s": float(t["s"].iloc[0]), "max_rss": float(t["max_rss"].iloc[0])})
-    return pd.DataFrame(rows)
+    for folder in folders:
+        for path in sorted(folder.rglob("*.tsv")):
+            t = pd.read_csv(path, sep="\t")
+            rows.append({"rule": rule_of(path.relative_to(folder)), "s": float(t["s"].iloc[0]),
+                         "max_rss": float(t["max_rss"].iloc[0])})
+    return pd.DataFrame(rows, columns=["rule", "s", "max_rss"])
 
 
 def logged_run_seconds(root: Path, rule: str) -> list[float]:
@@ -53,6 +64,14 @@ def main() -> None:
                                      max_rss_mb=("max_rss", "max"))
     print(table.sort_values("total_s", ascending=False).round(2).to_string())
     print(f"\nall jobs: {table['total_s'].sum():.0f} s of job time\n")
+    extra = job_table(root, evidence=True)
+    if len(extra):
+        ev = extra.groupby("rule").agg(jobs=("s", "size"), total_s=("s", "sum"),
+                                       median_s=("s", "median"))
+        print("evidence studies (results/evidence/*/), jobs of the sweep's other splits:")
+        print(ev.sort_values("total_s", ascending=False).round(2).to_string())
+        print(f"evidence studies: {ev['total_s'].sum():.0f} s of job time (the evidence's "
+              "shared jobs, e.g. the oracle, segments and simulated sets, are counted above)\n")
     for rule in ILC_RULES:
         if rule not in table.index:
             continue

@@ -304,6 +304,7 @@ def final_outputs():
         "results/split.json",
         "results/table1.csv",
         "results/table1.md",
+        "results/table1.html",
         "results/predictions.csv",
         *expand("results/figures/{name}.{ext}", name=FIGURES, ext=["png", "pdf"]),
     ]

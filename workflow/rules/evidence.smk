@@ -34,12 +34,13 @@ rule table1_splits:
         code=library("evidence"),
     output:
         rows="results/evidence/table1_splits.csv",
-        summary=report(
-            "results/evidence/table1_summary.csv",
+        summary="results/evidence/table1_summary.csv",
+        md="results/evidence/table1_summary.md",
+        html=report(
+            "results/evidence/table1_summary.html",
             caption="../report/table1_summary.rst",
             category="Evidence",
         ),
-        md="results/evidence/table1_summary.md",
     log:
         "results/logs/table1_splits.log",
     benchmark:

@@ -55,8 +55,9 @@ rule table1:
         **study_runs("results", METHODS),
         code=library("table1", "runfile"),
     output:
-        csv=report("results/table1.csv", caption="../report/table1.rst", category="Table I"),
+        csv="results/table1.csv",
         md="results/table1.md",
+        html=report("results/table1.html", caption="../report/table1.rst", category="Table I"),
     log:
         "results/logs/table1.log",
     benchmark:

@@ -7,7 +7,7 @@ limit_threads(snakemake.threads)  # noqa: F821
 
 from hotstart.runfile import load  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.table1 import markdown, table1  # noqa: E402
+from hotstart.table1 import markdown, markdown_to_html, table1  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
@@ -19,4 +19,6 @@ for method in params.methods:
 table = table1(benchmark, hot)
 write_atomic(out.csv, table.to_csv(index=False, float_format="%.6g"))
 n_bench = sum(not r["converged"] for r in benchmark.values())
-write_atomic(out.md, markdown(table, n_bench))
+md = markdown(table, n_bench)
+write_atomic(out.md, md)
+write_atomic(out.html, markdown_to_html(md, "Table I: performance of the hot-starting approaches"))

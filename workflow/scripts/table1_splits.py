@@ -9,6 +9,7 @@ import pandas as pd  # noqa: E402
 
 from hotstart.evidence import summarize, summary_markdown  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.table1 import markdown_to_html  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 rows = pd.concat([pd.read_csv(p, dtype={"system": str, "fidelity": str}).fillna({"fidelity": ""})
@@ -16,4 +17,6 @@ rows = pd.concat([pd.read_csv(p, dtype={"system": str, "fidelity": str}).fillna(
 summary = summarize(rows, float(params.level))
 write_atomic(out.rows, rows.to_csv(index=False, float_format="%.6g"))
 write_atomic(out.summary, summary.to_csv(index=False, float_format="%.6g"))
-write_atomic(out.md, summary_markdown(summary, list(rows["system"].unique())))
+md = summary_markdown(summary, list(rows["system"].unique()))
+write_atomic(out.md, md)
+write_atomic(out.html, markdown_to_html(md, "Table I over the evidence splits"))

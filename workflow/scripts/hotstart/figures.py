@@ -75,15 +75,20 @@ def tasks_figure(tasks: list[Task], n: int, record: dict | None = None) -> plt.F
     ax1.set_ylabel("slider position [mm]")
     ax1.set_title(r"Constraints $x_{slider}(k) \geq x_{min}$ at $k_{left}$ and $N - k_{right}$")
     ax1.legend(loc="lower center", fontsize=7)
+    handles = []
     for j, x in enumerate(reversed(levels)):
         pts = np.array([(t.k_left, t.k_right) for t in tasks if t.x_min == x])
         ax2.scatter(pts[:, 0], pts[:, 1], s=60 * (len(levels) - j) ** 2, facecolors="none",
-                    edgecolors=colors[x], linewidths=1.5, label=f"x_min = {x * 1e3:.1f} mm")
+                    edgecolors=colors[x], linewidths=1.5)
+        # Legend markers of one size that fits the legend box (the rings' sizes do not).
+        handles.append(plt.Line2D([], [], ls="", marker="o", ms=7, mfc="none", mew=1.5,
+                                  mec=colors[x], label=f"x_min = {x * 1e3:.1f} mm"))
     ax2.set_xlabel(r"$k_{left}$")
     ax2.set_ylabel(r"$k_{right}$")
     ax2.set_title(f"{len(tasks)} tasks: (k_left, k_right) for each x_min")
     ax2.margins(0.15)
-    ax2.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    ax2.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+               title="ring size: x_min", title_fontsize=7)
     fig.tight_layout()
     return fig
 
@@ -151,15 +156,20 @@ def loss_curves(curves, metrics: dict) -> plt.Figure:
     return fig
 
 
-def _box(ax, x, y, text, color="#dde8f5", w=1.5, h=0.55):
-    ax.add_patch(plt.Rectangle((x - w / 2, y - h / 2), w, h, facecolor=color, edgecolor="k"))
-    ax.text(x, y, text, ha="center", va="center", fontsize=7.5)
+def _box(ax, x, y, text, color="#dde8f5"):
+    """A block centred at (x, y) that grows with its text, so no label leaves its block."""
+    return ax.text(x, y, text, ha="center", va="center", fontsize=7.5, multialignment="center",
+                   bbox={"boxstyle": "square,pad=0.5", "facecolor": color, "edgecolor": "k"})
 
 
 def _arrow(ax, a, b, label=None):
-    ax.annotate("", xy=b, xytext=a, arrowprops={"arrowstyle": "->", "lw": 1})
+    """An arrow from block ``a`` to block ``b``, clipped at both blocks' edges."""
+    (xa, ya), (xb, yb) = a.get_position(), b.get_position()
+    ax.annotate("", xy=(xb, yb), xytext=(xa, ya),
+                arrowprops={"arrowstyle": "->", "lw": 1, "shrinkA": 0, "shrinkB": 0,
+                            "patchA": a.get_bbox_patch(), "patchB": b.get_bbox_patch()})
     if label:
-        ax.text((a[0] + b[0]) / 2, (a[1] + b[1]) / 2 + 0.12, label, ha="center", fontsize=7,
+        ax.text((xa + xb) / 2, (ya + yb) / 2 + 0.14, label, ha="center", fontsize=7,
                 color="0.3")
 
 
@@ -176,26 +186,27 @@ def network_architecture(state_dict: dict) -> plt.Figure:
     ax.set_xlim(-0.5, 12.4)
     ax.set_ylim(-0.3, 3.3)
     ax.axis("off")
-    _box(ax, 0.5, 2.5, f"burner run\nx_slider ({b1[1]})", "#f5e6c8")
-    _box(ax, 2.5, 2.5, f"linear + sigmoid\n{b1[0]}")
-    _box(ax, 4.5, 2.5, f"linear + sigmoid\n{b2[0]}")
-    _box(ax, 0.5, 0.8, f"task ({n_task})\nx_min, k_left, k_right", "#f5e6c8", w=1.7)
-    _box(ax, 6.3, 1.65, f"concatenate\n{t1[1]}", "#eeeeee", w=1.2)
-    _box(ax, 8.0, 1.65, f"linear + sigmoid\n{t1[0]}")
-    _box(ax, 10.3, 2.6, f"p ({ph[0]})\nlinear", "#d5f0d5")
-    _box(ax, 9.4, 0.55, f"linear + sigmoid\n{h1[0]} (bottleneck)", w=1.7)
-    _box(ax, 11.55, 0.55, f"theta_ref ({h2[0]})\nlinear", "#d5f0d5", w=1.5)
-    _arrow(ax, (1.25, 2.5), (1.75, 2.5), f"/{b1[1]}")
-    _arrow(ax, (3.25, 2.5), (3.75, 2.5), f"/{b1[0]}")
-    _arrow(ax, (5.25, 2.5), (6.0, 1.95), f"/{b2[0]}")
-    _arrow(ax, (1.35, 0.8), (6.0, 1.4), f"/{n_task}")
-    _arrow(ax, (6.9, 1.65), (7.25, 1.65), f"/{t1[1]}")
-    _arrow(ax, (8.75, 1.9), (9.55, 2.5), f"/{t1[0]}")
-    _arrow(ax, (8.6, 1.35), (9.0, 0.85), f"/{t1[0]}")
-    _arrow(ax, (10.25, 0.55), (10.8, 0.55), f"/{h1[0]}")
+    burner = _box(ax, 0.5, 2.5, f"burner run\nx_slider ({b1[1]})", "#f5e6c8")
+    leg1 = _box(ax, 2.7, 2.5, f"linear + sigmoid\n{b1[0]}")
+    leg2 = _box(ax, 4.9, 2.5, f"linear + sigmoid\n{b2[0]}")
+    task = _box(ax, 0.5, 0.8, f"task ({n_task})\nx_min,\nk_left, k_right", "#f5e6c8")
+    cat = _box(ax, 6.4, 1.65, f"concatenate\n{t1[1]}", "#eeeeee")
+    trunk = _box(ax, 8.3, 1.65, f"linear + sigmoid\n{t1[0]}")
+    p_out = _box(ax, 10.6, 2.7, f"p ({ph[0]})\nlinear", "#d5f0d5")
+    neck = _box(ax, 9.2, 0.45, f"linear + sigmoid\n{h1[0]} (bottleneck)")
+    theta = _box(ax, 11.5, 0.45, f"theta_ref ({h2[0]})\nlinear", "#d5f0d5")
+    fig.canvas.draw()  # the blocks' sizes are known once their text is laid out
+    _arrow(ax, burner, leg1, f"/{b1[1]}")
+    _arrow(ax, leg1, leg2, f"/{b1[0]}")
+    _arrow(ax, leg2, cat, f"/{b2[0]}")
+    _arrow(ax, task, cat, f"/{n_task}")
+    _arrow(ax, cat, trunk, f"/{t1[1]}")
+    _arrow(ax, trunk, p_out, f"/{t1[0]}")
+    _arrow(ax, trunk, neck, f"/{t1[0]}")
+    _arrow(ax, neck, theta, f"/{h1[0]}")
     n_weights = sum(int(np.prod(v.shape)) for v in state_dict.values())
-    ax.set_title(f"Burner-run network (read from network.pt): two legs, {n_weights} weights",
-                 fontsize=9)
+    ax.set_title(f"Burner-run network (read from its saved weights): two legs, {n_weights} "
+                 "weights", fontsize=9)
     return fig
 
 

@@ -121,3 +121,28 @@ def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
                  f"(counted as budget + 1): {', '.join(counts)}; benchmark "
                  f"{benchmark_not_converged} (validation pairs).")
     return "\n".join(lines) + "\n"
+
+
+def markdown_to_html(text: str, title: str) -> str:
+    """A standalone HTML page of a Markdown pipe table and the paragraphs after it, so that the
+    Snakemake report shows the table itself rather than a file to download."""
+    from html import escape
+
+    lines = text.strip().splitlines()
+    rows = [line for line in lines if line.startswith("|")]
+    notes = [line for line in lines if line.strip() and not line.startswith("|")]
+    cells = [[escape(c.strip()) for c in row.strip("|").split("|")] for row in rows
+             if not set(row.replace("|", "").strip()) <= {"-"}]
+    head, body = cells[0], cells[1:]
+    out = ["<!DOCTYPE html>", "<html><head><meta charset=\"utf-8\">",
+           f"<title>{escape(title)}</title>",
+           "<style>body{font-family:sans-serif;font-size:13px}table{border-collapse:collapse}"
+           "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
+           "td:first-child,th:first-child{text-align:left}</style></head><body>",
+           f"<h3>{escape(title)}</h3>", "<table>",
+           "<tr>" + "".join(f"<th>{c}</th>" for c in head) + "</tr>"]
+    out += ["<tr>" + "".join(f"<td>{c}</td>" for c in row) + "</tr>" for row in body]
+    out.append("</table>")
+    out += [f"<p>{escape(n)}</p>" for n in notes]
+    out.append("</body></html>")
+    return "\n".join(out) + "\n"
