@@ -125,7 +125,7 @@ def main() -> None:
              for _ in range(5)]), None))
     if not args.skip_stage:
         with tempfile.TemporaryDirectory() as tmp:
-            for name in ("Snakefile", "workflow", "config"):
+            for name in ("Snakefile", "workflow", "config", "profiles"):
                 src = ROOT / name
                 (shutil.copytree if src.is_dir() else shutil.copy)(src, Path(tmp) / name)
             def stage(*targets: str) -> float:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import copy
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -40,3 +42,31 @@ def config_copy(config) -> dict:
 def steps(config):
     """Control and correction steps built in memory (not compiled), shared by the tests."""
     return make_steps(pair_config(config, 1, 1))
+
+
+def copy_workflow(dest: Path) -> Path:
+    """The workflow's files (no results) copied into ``dest``."""
+    for name in ("Snakefile", "workflow", "config", "profiles"):
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy(src, dest / name)
+    return dest
+
+
+def snakemake(cwd: Path, *args: str, timeout: float = 1200) -> subprocess.CompletedProcess:
+    """Run snakemake in ``cwd`` (bounded in time) and require success."""
+    out = subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True,
+                         timeout=timeout)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    return out
+
+
+@pytest.fixture(scope="session")
+def smoke(tmp_path_factory):
+    """The smoke study run end to end (and the default split's evidence table)."""
+    root = copy_workflow(tmp_path_factory.mktemp("smoke"))
+    snakemake(root, "all", "results/table1_evidence.csv", "--cores", "2", "--configfile",
+              "config/smoke.yaml")
+    return root

@@ -3,15 +3,13 @@
 import json
 import re
 import shutil
-import subprocess
 from pathlib import Path
 
 import jsonschema
 import numpy as np
 import pandas as pd
-import pytest
 
-from conftest import ROOT, load_config
+from conftest import ROOT, copy_workflow, load_config, snakemake
 
 RUN_SCHEMA = json.loads((ROOT / "workflow" / "schemas" / "run.schema.json").read_text())
 
@@ -20,22 +18,6 @@ def job_counts(text: str) -> dict[str, int]:
     """Job counts from the 'Job stats' table Snakemake prints."""
     table = text.split("Job stats:", 1)[1]
     return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
-
-
-def copy_workflow(dest: Path) -> Path:
-    for name in ("Snakefile", "workflow", "config"):
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy(src, dest / name)
-    return dest
-
-
-def snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess:
-    out = subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True)
-    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
-    return out
 
 
 def test_dry_run_plans_one_job_per_pair(tmp_path):
@@ -48,14 +30,6 @@ def test_dry_run_plans_one_job_per_pair(tmp_path):
     assert counts["build_rollout"] == 2  # the fleet's structure and the simulator's
     for rule in ("benchmark_dataset", "split", "train_forest", "train_network", "table1"):
         assert counts[rule] == 1
-
-
-@pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
-    root = copy_workflow(tmp_path_factory.mktemp("smoke"))
-    snakemake(root, "all", "results/table1_evidence.csv", "--cores", "2", "--configfile",
-              "config/smoke.yaml")
-    return root
 
 
 def test_smoke_study_outputs(smoke):
@@ -183,6 +157,7 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "study_table": 6, "train_forest": 6, "train_network": 10, "simulate": 6, "predict": 21,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "evidence_figure": 3, "build_solver": 4, "build_rollout": 2, "benchmark_ilc": 12,
+    "hybrid_predict": 6, "hybrid_table": 1,
 }
 
 
@@ -193,5 +168,45 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     for rule, n in EVIDENCE_JOBS.items():
         assert counts[rule] == n, (rule, counts)
     # 2 splits x 8 validation pairs x 5 methods, the fraction studies' direct and burner runs
-    # (2 splits x (10 + 6) pairs x 2), the segment and the mean (8 each), the oracle's pairs.
-    assert counts["hotstart_ilc"] == 80 + 64 + 16 + 10
+    # (2 splits x (10 + 6) pairs x 2), the segment and the mean (8 each), the oracle's pairs,
+    # and the hybrid starts of the diagnosis (3 methods x 2 parts x 8 pairs).
+    assert counts["hotstart_ilc"] == 80 + 64 + 16 + 10 + 48
+
+
+def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
+    """The HTML report shows Table I's values on the page, not only a file to download."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support import expected_conditions as ec
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    report = tmp_path / "report.html"
+    snakemake(smoke, "--report", str(report), "--configfile", "config/smoke.yaml")
+    table = pd.read_csv(smoke / "results" / "table1.csv", dtype={"system": str})
+    cell = table[(table.method == "direct") & (table.metric == "iterations_saved")
+                 & (table.system == "1")].iloc[0]
+    expected = f"{cell['value']:.0f}% ({cell['paper']:.0f}%)"
+    options = Options()
+    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                "--disable-background-networking", "--disable-component-update",
+                "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'chrome'}",
+                "--window-size=1400,1000"):
+        options.add_argument(arg)
+    options.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
+    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
+    try:
+        driver.set_page_load_timeout(60)
+        driver.get(report.as_uri())
+        wait = WebDriverWait(driver, 30)
+        wait.until(ec.element_to_be_clickable((By.XPATH, "//span[text()='Table I']"))).click()
+        row = wait.until(ec.presence_of_element_located(
+            (By.XPATH, "//td[text()='results/table1.html']/..")))
+        row.find_element(By.XPATH, ".//a[@iconname='eye']").click()
+        frame = wait.until(ec.presence_of_element_located((By.TAG_NAME, "iframe")))
+        driver.switch_to.frame(frame)
+        text = wait.until(ec.presence_of_element_located((By.TAG_NAME, "table"))).text
+    finally:
+        driver.quit()
+    assert "Direct: iterations saved" in text and expected in text, text

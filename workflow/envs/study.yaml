@@ -7,6 +7,8 @@ dependencies:
   - pip
   - pip:
       - snakemake==9.27.1
+      - snakemake-executor-plugin-slurm==2.8.0
+      - snakemake-executor-plugin-slurm-jobstep==0.6.1
       - casadi==3.8.2
       - numpy==2.4.6
       - scipy==1.17.1

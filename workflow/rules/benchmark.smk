@@ -17,6 +17,7 @@ rule benchmark_ilc:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         pair=benchmark_pair,
     script:
@@ -44,5 +45,6 @@ rule benchmark_dataset:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     script:
         "../scripts/benchmark_dataset.py"

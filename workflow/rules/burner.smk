@@ -14,6 +14,7 @@ rule burner_run:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         pair=burner_pair,
         reference_task=config["example_task"],
@@ -41,6 +42,7 @@ rule simulate:
     threads: 1
     resources:
         mem_mb=800,
+        runtime=20,
     params:
         config=simulator_config,
     script:
@@ -68,6 +70,7 @@ rule train_network:
     threads: config["network"]["threads"]
     resources:
         mem_mb=2000,
+        runtime=30,
     params:
         split=study_params,
         tasks=config["tasks"],
@@ -99,6 +102,7 @@ rule learning_curve:
     threads: config["network"]["threads"]
     resources:
         mem_mb=2000,
+        runtime=60,
     params:
         split=SPLIT,
         tasks=config["tasks"],

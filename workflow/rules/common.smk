@@ -40,7 +40,7 @@ wildcard_constraints:
     structure=r"d\d+_k\d+_[a-z_]+",
     substeps=r"\d+",
     shard=r"\d+",
-    method=r"direct|burner(_[a-z]+)?|mean|copy|oracle|segment[0-9.]+",
+    method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z]+)?|copy)|mean|oracle|segment[0-9.]+",
     study=r"results(/evidence/split\d+_k\d+)?",
     fidelity="approximate|plant|consistent",
     lam=r"[0-9.]+",
@@ -142,6 +142,15 @@ SPLIT_METHODS = [  # what Table I over splits compares; fidelity variants of the
 ]
 FRACTION_METHODS = ["direct", "burner"]
 SEGMENTS = [f"segment{lam:g}" for lam in EVIDENCE["precision_lams"] if lam > 0]
+# Which part of a start costs iterations: each method beside its hybrids (diagnosis.py).
+HYBRID_METHODS = [
+    *[
+        f"{prefix}{m}"
+        for m in ("direct", "burner", "copy")
+        for prefix in ("", "hybrid_p_", "hybrid_theta_")
+    ],
+    "oracle",
+]
 
 
 def study_dir(seed, k):
@@ -308,3 +317,32 @@ def final_outputs():
         "results/predictions.csv",
         *expand("results/figures/{name}.{ext}", name=FIGURES, ext=["png", "pdf"]),
     ]
+
+
+# On a cluster these run in the submitting Snakemake process: each is seconds of work that a
+# cluster job (two Snakemake starts, a queue) would cost more than.
+localrules:
+    all,
+    split,
+    benchmark_dataset,
+    table1,
+    diagnostics,
+    study_table,
+    table1_splits,
+    precision_curve,
+    training_fraction,
+    fig3_input_parametrization,
+    fig5_tasks,
+    fig6_benchmark_ilc,
+    fig7_network,
+    fig8_hotstart,
+    network_loss,
+    fig_learning_curve,
+    evidence_figure,
+    evidence_precision,
+    evidence_splits,
+    evidence_fidelity,
+    evidence_fraction,
+    evidence_diagnosis,
+    hybrid_table,
+    evidence,

@@ -11,6 +11,7 @@ rule split:
     threads: 1
     resources:
         mem_mb=200,
+        runtime=2,
     params:
         split=study_params,
     script:
@@ -35,6 +36,7 @@ rule train_forest:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=10,
     params:
         split=study_params,
         tasks=config["tasks"],

@@ -18,6 +18,7 @@ rule study_table:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     params:
         split=study_params,
         methods=study_methods,
@@ -50,6 +51,7 @@ rule table1_splits:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     params:
         level=EVIDENCE["level"],
     script:
@@ -79,6 +81,7 @@ rule precision_curve:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     params:
         split=SPLIT,
         lams=EVIDENCE["precision_lams"],
@@ -106,10 +109,12 @@ rule training_fraction:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     params:
         level=EVIDENCE["level"],
         n_pairs=len(SYSTEMS) * len(TASKS),
         untrained=UNTRAINED_SYSTEMS,
+        fidelity=FIDELITY,
     script:
         "../scripts/training_fraction.py"
 
@@ -140,6 +145,7 @@ rule fidelity_labels:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=30,
     params:
         config={k: config[k] for k in ("N", "dt", "model", "ilc", "simulation", "simulator")},
         machines=EVIDENCE["fidelity_machines"],
@@ -170,10 +176,69 @@ rule evidence_figure:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure=figure_name,
     script:
         "../scripts/figure.py"
+
+
+rule hybrid_predict:
+    """A method's predictions with p or theta_ref replaced by the converged one (diagnosis)."""
+    input:
+        predictions="{study}/predictions/{method}.json",
+        oracle="results/predictions/oracle.json",
+        code=library("diagnosis", "runfile"),
+    output:
+        "{study}/predictions/hybrid_{part}_{method}.json",
+    log:
+        "{study}/logs/hybrid_predict/{part}_{method}.log",
+    benchmark:
+        "{study}/benchmarks/hybrid_predict/{part}_{method}.tsv"
+    wildcard_constraints:
+        part="p|theta",
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/hybrid_predict.py"
+
+
+rule hybrid_table:
+    """Table I of each method beside its hybrid starts and the oracle (default split)."""
+    input:
+        **study_runs("results", HYBRID_METHODS),
+        code=library("table1", "runfile"),
+    output:
+        report(
+            "results/evidence/hybrid.csv",
+            caption="../report/hybrid.rst",
+            category="Evidence",
+        ),
+    log:
+        "results/logs/hybrid_table.log",
+    benchmark:
+        "results/benchmarks/hybrid_table.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        split=SPLIT,
+        methods=HYBRID_METHODS,
+    script:
+        "../scripts/hybrid_table.py"
+
+
+rule evidence_diagnosis:
+    """Sub-target: which part of a hot start (p or theta_ref) costs the iterations."""
+    input:
+        "results/evidence/hybrid.csv",
 
 
 rule evidence_precision:
@@ -209,3 +274,4 @@ rule evidence:
         rules.evidence_splits.input,
         rules.evidence_fidelity.input,
         rules.evidence_fraction.input,
+        rules.evidence_diagnosis.input,

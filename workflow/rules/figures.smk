@@ -19,6 +19,7 @@ rule fig3_input_parametrization:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="fig3",
     script:
@@ -44,6 +45,7 @@ rule fig5_tasks:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="fig5",
         tasks=config["tasks"],
@@ -73,6 +75,7 @@ rule fig6_benchmark_ilc:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="fig6",
     script:
@@ -98,6 +101,7 @@ rule fig7_network:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="fig7",
     script:
@@ -129,6 +133,7 @@ rule fig8_hotstart:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="fig8",
     script:
@@ -157,6 +162,7 @@ rule network_loss:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="network_loss",
     script:
@@ -179,6 +185,7 @@ rule fig_learning_curve:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         figure="learning_curve",
     script:

@@ -9,11 +9,14 @@ rule predict:
         "{study}/logs/predict/{method}.log",
     benchmark:
         "{study}/benchmarks/predict/{method}.tsv"
+    wildcard_constraints:
+        method=r"direct|burner(_[a-z]+)?|mean|copy|oracle|segment[0-9.]+",
     conda:
         STUDY_ENV
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=10,
     params:
         split=study_params,
         pairs=prediction_pairs,
@@ -43,6 +46,7 @@ rule hotstart_ilc:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         pair=benchmark_pair,
     script:
@@ -67,6 +71,7 @@ rule table1:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     params:
         split=SPLIT,
         methods=METHODS,
@@ -94,6 +99,7 @@ rule diagnostics:
     threads: 1
     resources:
         mem_mb=1000,
+        runtime=5,
     params:
         split=SPLIT,
         methods=METHODS,

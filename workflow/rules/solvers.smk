@@ -13,6 +13,7 @@ rule build_solver:
     threads: 1
     resources:
         mem_mb=1500,
+        runtime=10,
     params:
         N=config["N"],
         dt=config["dt"],
@@ -37,6 +38,7 @@ rule build_rollout:
     threads: 1
     resources:
         mem_mb=500,
+        runtime=5,
     params:
         N=config["N"],
         dt=config["dt"],

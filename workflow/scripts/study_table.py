@@ -5,18 +5,13 @@ from hotstart.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-from hotstart.runfile import load  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
 from hotstart.simulator import method_fidelity  # noqa: E402
-from hotstart.table1 import table1  # noqa: E402
+from hotstart.table1 import load_study_runs, table1  # noqa: E402
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
-benchmark = {pair: load(path) for pair, path in zip(pairs, inp.benchmark, strict=True)}
-hot = {}
-for method in params.methods:
-    paths = [p for p in inp.hotstart if f"/hotstart/{method}/" in p]
-    hot[method] = {pair: load(path) for pair, path in zip(pairs, paths, strict=True)}
+benchmark, hot = load_study_runs(pairs, inp.benchmark, inp.hotstart, params.methods)
 table = table1(benchmark, hot)
 table.insert(0, "tasks_per_system", int(params.key["k"]))
 table.insert(0, "split_seed", int(params.key["seed"]))

@@ -5,17 +5,12 @@ from hotstart.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-from hotstart.runfile import load  # noqa: E402
 from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.table1 import markdown, markdown_to_html, table1  # noqa: E402
+from hotstart.table1 import load_study_runs, markdown, markdown_to_html, table1  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
-benchmark = {pair: load(path) for pair, path in zip(pairs, inp.benchmark, strict=True)}
-hot = {}
-for method in params.methods:
-    paths = [p for p in inp.hotstart if f"/hotstart/{method}/" in p]
-    hot[method] = {pair: load(path) for pair, path in zip(pairs, paths, strict=True)}
+benchmark, hot = load_study_runs(pairs, inp.benchmark, inp.hotstart, params.methods)
 table = table1(benchmark, hot)
 write_atomic(out.csv, table.to_csv(index=False, float_format="%.6g"))
 n_bench = sum(not r["converged"] for r in benchmark.values())

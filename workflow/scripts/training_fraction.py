@@ -15,7 +15,9 @@ from hotstart.runtime import write_atomic  # noqa: E402
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 rows = pd.concat([pd.read_csv(p, dtype={"system": str, "fidelity": str}) for p in inp.tables],
                  ignore_index=True)
-rows = rows[rows["method"].isin(["direct", "burner"])]
+# The paper's two approaches, the burner-run one at the default fidelity only.
+rows = rows[(rows["method"] == "direct")
+            | ((rows["method"] == "burner") & (rows["fidelity"] == params.fidelity))]
 scopes = {"average": "validation pairs (average)"}
 untrained = [str(s) for s in params.untrained]
 if len(untrained) == 1:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .runfile import initial_motion
+from .runfile import initial_motion, load
 
 PAPER = {  # Table I of the paper, percent, by system id and "average"
     ("direct", "iterations_saved"): {1: 25, 2: 2, 3: 37, "average": 21},
@@ -146,3 +146,18 @@ def markdown_to_html(text: str, title: str) -> str:
     out += [f"<p>{escape(n)}</p>" for n in notes]
     out.append("</body></html>")
     return "\n".join(out) + "\n"
+
+
+def load_study_runs(pairs: list[tuple[int, int]], benchmark: list[str], hotstart: list[str],
+                    methods: list[str]) -> tuple[dict, dict[str, dict]]:
+    """The benchmark and each method's run records of a study's validation pairs, by pair.
+
+    ``benchmark`` lists one run file per pair in ``pairs`` order; ``hotstart`` the same for each
+    method (paths contain ``/hotstart/<method>/``).
+    """
+    bench = {pair: load(path) for pair, path in zip(pairs, benchmark, strict=True)}
+    hot = {}
+    for method in methods:
+        paths = [p for p in hotstart if f"/hotstart/{method}/" in p]
+        hot[method] = {pair: load(path) for pair, path in zip(pairs, paths, strict=True)}
+    return bench, hot

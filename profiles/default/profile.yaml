@@ -1,4 +1,5 @@
-# Runtime settings picked up by every `snakemake` call in this folder.
+# Runtime settings picked up by every `snakemake` call in this folder (Snakemake looks for
+# profiles/default beside the Snakefile).
 cores: 2
 printshellcmds: true
 rerun-incomplete: true

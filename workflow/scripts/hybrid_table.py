@@ -1,0 +1,15 @@
+"""Rule hybrid_table: Table I of methods, their hybrid starts and the oracle (default split)."""
+
+from hotstart.runtime import limit_threads, redirect_log
+
+redirect_log(snakemake.log[0])  # noqa: F821
+limit_threads(snakemake.threads)  # noqa: F821
+
+from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.table1 import load_study_runs, table1  # noqa: E402
+
+inp, params = snakemake.input, snakemake.params  # noqa: F821
+pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
+benchmark, hot = load_study_runs(pairs, inp.benchmark, inp.hotstart, params.methods)
+write_atomic(snakemake.output[0], table1(benchmark, hot).to_csv(index=False,  # noqa: F821
+                                                                  float_format="%.6g"))
