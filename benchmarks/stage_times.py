@@ -82,7 +82,7 @@ def main() -> None:
             print(f"{rule} ILC run (median)".ljust(34) + verdict(float(np.median(run)), 0.3, "s"))
             print(f"{rule} start-up (job - run)".ljust(34)
                   + f"{job - float(np.median(run)):8.2f} s")
-    shards = sorted((root / "simulated").glob("shard*.npz"))
+    shards = sorted((root / "simulated").glob("**/shard*.npz"))
     if shards and "simulate" in table.index:
         samples = sum(len(np.load(p)["index"]) for p in shards)
         per_1000 = 1000 * table.loc["simulate", "total_s"] / samples

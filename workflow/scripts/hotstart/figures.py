@@ -290,7 +290,7 @@ def table1_intervals(rows, summary) -> plt.Figure:
                     continue
                 r = row.iloc[0]
                 ax.scatter(np.full(len(cell), x), cell["value"], s=6, color=f"C{j}", alpha=0.5,
-                           label=f"system {s}" if i == 0 else None)
+                           label=(f"system {s}" if s.isdigit() else s) if i == 0 else None)
                 if np.isfinite(r["ci_low"]):
                     ax.errorbar(x, r["mean"], yerr=[[r["mean"] - r["ci_low"]],
                                                     [r["ci_high"] - r["mean"]]],
