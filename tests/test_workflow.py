@@ -156,7 +156,8 @@ def test_copy_predictions_name_their_donors(smoke):
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
     "study_table": 6, "train_forest": 6, "train_network": 10, "simulate": 6, "predict": 21,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
-    "evidence_figure": 3, "build_solver": 4, "build_rollout": 2, "benchmark_ilc": 12,
+    "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
+    "build_solver": 4, "build_rollout": 2, "benchmark_ilc": 12,
     "hybrid_predict": 6, "hybrid_table": 1,
 }
 

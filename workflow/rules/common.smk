@@ -278,21 +278,15 @@ FIDELITY_ROLLOUTS = sorted(
 )
 
 
-def evidence_figure_inputs(wildcards):
-    """What an evidence figure is drawn from."""
-    return {
-        "table1_intervals": {
-            "rows": "results/evidence/table1_splits.csv",
-            "summary": "results/evidence/table1_summary.csv",
-        },
-        "precision_curve": {"table": "results/evidence/precision_curve.csv"},
-        "training_fraction": {"table": "results/evidence/training_fraction.csv"},
-    }[wildcards.name]
-
-
-def figure_name(wildcards):
-    """The figure a figure job draws."""
-    return wildcards.name
+EVIDENCE_FIGURE_INPUTS = {  # what each evidence figure is drawn from
+    "table1_intervals": {
+        "rows": "results/evidence/table1_splits.csv",
+        "summary": "results/evidence/table1_summary.csv",
+    },
+    "precision_curve": {"table": "results/evidence/precision_curve.csv"},
+    "training_fraction": {"table": "results/evidence/training_fraction.csv"},
+}
+EVIDENCE_FIGURES = list(EVIDENCE_FIGURE_INPUTS)
 
 
 FIGURES = [
@@ -338,7 +332,9 @@ localrules:
     fig8_hotstart,
     network_loss,
     fig_learning_curve,
-    evidence_figure,
+    fig_table1_intervals,
+    fig_precision_curve,
+    fig_training_fraction,
     evidence_precision,
     evidence_splits,
     evidence_fidelity,

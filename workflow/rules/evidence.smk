@@ -153,34 +153,35 @@ rule fidelity_labels:
         "../scripts/fidelity_labels.py"
 
 
-rule evidence_figure:
-    """A figure of the evidence: Table I's intervals, the precision curve, the fraction curve."""
-    input:
-        unpack(evidence_figure_inputs),
-        code=library("figures"),
-    output:
-        png=report(
-            "results/evidence/{name}.png",
-            caption="../report/{name}.rst",
-            category="Evidence",
-        ),
-        pdf="results/evidence/{name}.pdf",
-    log:
-        "results/logs/evidence_figure/{name}.log",
-    benchmark:
-        "results/benchmarks/evidence_figure/{name}.tsv"
-    wildcard_constraints:
-        name="table1_intervals|precision_curve|training_fraction",
-    conda:
-        STUDY_ENV
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    params:
-        figure=figure_name,
-    script:
-        "../scripts/figure.py"
+for figure in EVIDENCE_FIGURES:
+
+    rule:
+        name:
+            f"fig_{figure}"
+        input:
+            **EVIDENCE_FIGURE_INPUTS[figure],
+            code=library("figures"),
+        output:
+            png=report(
+                f"results/evidence/{figure}.png",
+                caption=f"../report/{figure}.rst",
+                category="Evidence",
+            ),
+            pdf=f"results/evidence/{figure}.pdf",
+        log:
+            f"results/logs/fig_{figure}.log",
+        benchmark:
+            f"results/benchmarks/fig_{figure}.tsv"
+        conda:
+            STUDY_ENV
+        threads: 1
+        resources:
+            mem_mb=500,
+            runtime=5,
+        params:
+            figure=figure,
+        script:
+            "../scripts/figure.py"
 
 
 rule hybrid_predict:
