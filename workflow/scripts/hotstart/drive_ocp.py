@@ -44,8 +44,8 @@ from .ocp import (
     THETA_END,
     THETA_START,
     ControlSolution,
+    Solvers,
     WarmStart,
-    _Solvers,
     cosine_guess,
     linear_guess,
 )
@@ -160,7 +160,7 @@ class DriveControlStep:
         self.delay_ticks, self.ticks_per_sample = int(delay_ticks), int(ticks_per_sample)
         self._lead, self._idx = delay_indices(n, self.delay_ticks, self.ticks_per_sample)
         nlp = library if library is not None else self.nlp()
-        self._solvers = _Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
+        self._solvers = Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
         self._n_eq = n + NX * (n - 1)
         self._ubg = np.concatenate([np.zeros(self._n_eq), np.full(n, np.inf)])
         lbx = np.full(NX * n + 4 + n, -np.inf)

@@ -88,12 +88,7 @@ class ControlSolution:
     omega: np.ndarray
     tau_ff: np.ndarray
     info: SolveInfo
-    warm: WarmStart = field(repr=False)
-
-    @property
-    def w(self) -> np.ndarray:
-        """The NLP's primal solution."""
-        return self.warm.x
+    warm: WarmStart = field(repr=False)  # the primal and dual solution, a guess for the next
 
 
 @dataclass
@@ -122,7 +117,7 @@ def cosine_guess(n: int, dt: float) -> np.ndarray:
     return np.vstack([theta, omega])
 
 
-class _Solvers:
+class Solvers:
     """One NLP's IPOPT instances: cold (IPOPT's initialization) and, if enabled, dual-warm."""
 
     def __init__(self, name: str, nlp: dict | str, max_iter: int, tol: float,
@@ -170,7 +165,7 @@ class ControlStep:
                  dual_warm_start: bool = True) -> None:
         self.n, self.dt, self.substeps = n, dt, substeps
         nlp = library if library is not None else self.nlp()
-        self._solvers = _Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
+        self._solvers = Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
         n_eq = n + 2 * (n - 1)
         self._n_eq = n_eq
         self._ubg = np.concatenate([np.zeros(n_eq), np.full(n, np.inf)])
@@ -248,7 +243,7 @@ class CorrectionStep:
                  dual_warm_start: bool = True) -> None:
         self.n, self.dt, self.substeps = n, dt, substeps
         nlp = library if library is not None else self.nlp()
-        self._solvers = _Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
+        self._solvers = Solvers(self.name, nlp, max_iter, tol, dual_warm_start)
         self._nw = 3 * n
         self._ng = 2 * (n - 1)
         lbx = np.full(self._nw, -np.inf)
