@@ -111,6 +111,27 @@ systems:
     pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}
     encoder: {cpr: 8192, noise_std: 0.0}
 
+# A generated fleet (`config/fleet100.yaml`): with `machines` set, `systems` above is replaced by
+# that many machines with ids 1..machines, drawn from the product's own spread below: each
+# parameter uniform in [low, high] (integers: uniform over the integers in it), rounded to 5
+# significant digits; machine i from the stream SeedSequence([seed, i]), so a larger fleet keeps
+# the machines of a smaller one. The ranges enclose the three machines above with some margin;
+# they are not the randomized simulator's assumptions (`simulator`), which are normal around
+# P-hat. The PID is the rigs' known controller (`simulator/pid`). What was drawn is written to
+# results/fleet.yaml. Table I shows the paper's values only beside the hand-written machines.
+fleet:
+  machines: null
+  seed: 2022
+  distribution:
+    mechanics: {l1: [0.0498, 0.0502], l2: [0.2995, 0.3005], m1: [0.36, 0.46],
+                J1: [0.90e-4, 1.15e-4], m2: [0.54, 0.69], J2: [4.1e-3, 5.1e-3], m3: [0.85, 1.25],
+                Jm: [5.6e-4, 6.8e-4], b_m: [0.010, 0.014], b_s: [4.0, 6.5], g: [9.81, 9.81]}
+    friction: {tau_c: [0.15, 0.35], f_c: [3.0, 7.0], eps_omega: [0.05, 0.05],
+               eps_v: [0.005, 0.005]}
+    drive: {k_t: [0.90, 0.98], T_lag: [2.5e-3, 4.5e-3], delay_ticks: [2, 2]}
+    play: {width: [2.0e-3, 5.0e-3], stiffness: [1.0e+4, 1.0e+4], damping: [1.0, 1.0]}
+    encoder: {cpr: [8192, 8192], noise_std: [0.0, 0.0]}
+
 # ---------------------------------------------------------------------------------------------
 # Hot-starting (Sec. IV-B, IV-C, V)
 

@@ -291,6 +291,11 @@ cmd_stop() {
   stop_pid slurmd
   stop_pid slurmctld
   stop_pid munged
+  # The conf outlives the cluster (/etc/slurm/slurm.conf may link to it), and a client of a
+  # stopped controller retries for MessageTimeout: the SLURM executor plugin runs `scontrol show
+  # config` at every Snakemake start, local runs and dry runs included, which then cost 9 s more.
+  # With MessageTimeout=1 such a client fails at once; `start` rewrites the conf.
+  if [ -f "$CONF" ]; then sed -i 's/^MessageTimeout=.*/MessageTimeout=1/' "$CONF"; fi
   return 0
 }
 

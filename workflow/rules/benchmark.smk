@@ -3,9 +3,6 @@ rule benchmark_ilc:
     input:
         **ILC_SOLVERS,
         rollout=pair_rollout,
-        code=library(
-            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
-        ),
     output:
         "results/benchmark/sys{system}/task{task}.json",
     log:
@@ -19,6 +16,9 @@ rule benchmark_ilc:
         mem_mb=500,
         runtime=5,
     params:
+        code=library(
+            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
+        ),
         pair=benchmark_pair,
     script:
         "../scripts/benchmark_ilc.py"
@@ -28,7 +28,6 @@ rule benchmark_dataset:
     """All benchmark runs as one table (dataset.csv) and the last theta_ref of each run."""
     input:
         runs=benchmark_runs,
-        code=library("dataset", "runfile"),
     output:
         table=report(
             "results/benchmark/dataset.csv",
@@ -46,5 +45,7 @@ rule benchmark_dataset:
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        code=library("dataset", "runfile"),
     script:
         "../scripts/benchmark_dataset.py"

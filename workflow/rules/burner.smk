@@ -2,7 +2,6 @@ rule burner_run:
     """A real machine's burner run (Sec. IV-C): its x_slider under the default parameters."""
     input:
         control=ILC_SOLVERS["control"],
-        code=library("burner", "plant", "study", "model", "tasks"),
     output:
         "results/burner/sys{system}.csv",
     log:
@@ -16,6 +15,7 @@ rule burner_run:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("burner", "plant", "study", "model", "tasks"),
         pair=burner_pair,
         reference_task=config["example_task"],
     script:
@@ -28,9 +28,6 @@ rule simulate:
         control=ILC_SOLVERS["control"],
         label=label_solver,
         rollouts=simulator_rollouts,
-        code=library(
-            "simulator", "burner", "plant", "model", "tasks", "ocp", "drive_ocp", "codegen"
-        ),
     output:
         "results/simulated/{fidelity}/shard{shard}.npz",
     log:
@@ -44,6 +41,9 @@ rule simulate:
         mem_mb=800,
         runtime=20,
     params:
+        code=library(
+            "simulator", "burner", "plant", "model", "tasks", "ocp", "drive_ocp", "codegen"
+        ),
         config=simulator_config,
     script:
         "../scripts/simulate.py"
@@ -56,7 +56,6 @@ rule train_network:
         burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
         dataset="results/benchmark/dataset.csv",
         theta_ref="results/benchmark/theta_ref.npz",
-        code=library("network", "burner_data", "training"),
     output:
         model="{study}/models/network_{fidelity}.pt",
         curves="{study}/models/network_loss_{fidelity}.csv",
@@ -72,6 +71,7 @@ rule train_network:
         mem_mb=2000,
         runtime=30,
     params:
+        code=library("network", "burner_data", "training"),
         split=study_params,
         tasks=config["tasks"],
         systems=SYSTEMS,
@@ -90,7 +90,6 @@ rule learning_curve:
         burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
         dataset="results/benchmark/dataset.csv",
         theta_ref="results/benchmark/theta_ref.npz",
-        code=library("network", "burner_data", "training"),
     output:
         csv="results/models/learning_curve.csv",
     log:
@@ -104,6 +103,7 @@ rule learning_curve:
         mem_mb=2000,
         runtime=60,
     params:
+        code=library("network", "burner_data", "training"),
         split=SPLIT,
         tasks=config["tasks"],
         systems=SYSTEMS,

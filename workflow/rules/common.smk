@@ -1,4 +1,5 @@
 import functools
+import hashlib
 import os
 import re
 import sys
@@ -8,7 +9,8 @@ from snakemake.utils import validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
-from hotstart.config import check_config  # noqa: E402
+from hotstart.config import build_systems, check_config  # noqa: E402
+from hotstart.fleet import fleet_document, is_generated  # noqa: E402
 from hotstart.simulator import burner_method, method_fidelity, rollout_structures  # noqa: E402
 from hotstart.split import split_document  # noqa: E402
 from hotstart.study import (  # noqa: E402
@@ -20,7 +22,11 @@ from hotstart.study import (  # noqa: E402
 )
 
 validate(config, schema="../schemas/config.schema.yaml")
+if is_generated(config):  # a generated fleet replaces the hand-written systems
+    build_systems(config)
+    validate(config, schema="../schemas/config.schema.yaml")  # drawn machines, as if written
 check_config(config)
+PAPER_FLEET = not is_generated(config)  # the paper's values stand beside its own machines only
 
 SYSTEMS = system_ids(config)
 TASKS = [f"{k:02d}" for k in task_numbers(config)]
@@ -70,9 +76,18 @@ def pair_rollout(wildcards):
     return ROLLOUTS[int(wildcards.system)]
 
 
+@functools.lru_cache(maxsize=None)
+def _digest(module):
+    """SHA-256 of a library module's source (first 16 hex digits)."""
+    return hashlib.sha256((LIBRARY / f"{module}.py").read_bytes()).hexdigest()[:16]
+
+
 def library(*modules):
-    """Library source files a rule depends on (code changes rerun the rule)."""
-    return [str(LIBRARY / f"{m}.py") for m in modules]
+    """The library modules a job depends on, by content, as a ``params`` value: a change to one
+    of them reruns the job (Snakemake's params trigger). Content, not mtime, so a checkout or a
+    copy that leaves the code as it was reruns nothing; and thousands of ILC jobs plan without
+    nine code files each to look up and stat."""
+    return {m: _digest(m) for m in modules}
 
 
 def benchmark_runs(wildcards=None):
@@ -220,23 +235,32 @@ def predict_inputs(wildcards):
     """What a method's predictions are made from."""
     study, method = wildcards.study, wildcards.method
     if method == "direct":
-        return {"model": f"{study}/models/forest.joblib", "code": library("predict", "forest")}
+        return {"model": f"{study}/models/forest.joblib"}
     if method.startswith("burner"):
         return {
             "model": f"{study}/models/network_{method_fidelity(method, FIDELITY)}.pt",
             "burner": expand("results/burner/sys{system}.csv", system=SYSTEMS),
-            "code": library("predict", "network", "burner_data"),
         }
     if method.startswith("segment"):
         return {
             "benchmark": validation_runs("benchmark", study),
-            "code": library("predict", "evidence", "runfile"),
         }
     return {
         "dataset": "results/benchmark/dataset.csv",
         "theta_ref": "results/benchmark/theta_ref.npz",
-        "code": library("predict", "training", "evidence"),
     }
+
+
+def predict_code(wildcards):
+    """The library modules a method's predictions use."""
+    method = wildcards.method
+    if method == "direct":
+        return library("predict", "forest")
+    if method.startswith("burner"):
+        return library("predict", "network", "burner_data")
+    if method.startswith("segment"):
+        return library("predict", "evidence", "runfile")
+    return library("predict", "training", "evidence")
 
 
 SPLIT_SEEDS = [int(s) for s in EVIDENCE["split_seeds"]]
@@ -304,6 +328,7 @@ def final_outputs():
     return [
         "results/benchmark/dataset.csv",
         "results/benchmark/theta_ref.npz",
+        "results/fleet.yaml",
         "results/split.json",
         "results/table1.csv",
         "results/table1.md",
@@ -317,6 +342,7 @@ def final_outputs():
 # cluster job (two Snakemake starts, a queue) would cost more than.
 localrules:
     all,
+    fleet,
     split,
     benchmark_dataset,
     table1,

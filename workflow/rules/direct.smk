@@ -1,3 +1,24 @@
+rule fleet:
+    """The study's machines, as the workflow built them: drawn from the fleet's distribution or
+    the hand-written systems."""
+    output:
+        "results/fleet.yaml",
+    log:
+        "results/logs/fleet.log",
+    benchmark:
+        "results/benchmarks/fleet.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=200,
+        runtime=2,
+    params:
+        fleet=fleet_document(config),
+    script:
+        "../scripts/fleet.py"
+
+
 rule split:
     """The training and validation pairs of a study (paper Sec. V-A), as the workflow computed them."""
     output:
@@ -23,7 +44,6 @@ rule train_forest:
     input:
         dataset="results/benchmark/dataset.csv",
         theta_ref="results/benchmark/theta_ref.npz",
-        code=library("forest", "training", "dataset"),
     output:
         model="{study}/models/forest.joblib",
         info="{study}/models/forest.json",
@@ -38,6 +58,7 @@ rule train_forest:
         mem_mb=1000,
         runtime=10,
     params:
+        code=library("forest", "training", "dataset"),
         split=study_params,
         tasks=config["tasks"],
         forest=config["forest"],

@@ -6,7 +6,6 @@ rule study_table:
     """Table I of one study (split) for the methods the evidence compares."""
     input:
         unpack(study_table_inputs),
-        code=library("table1", "runfile", "simulator"),
     output:
         "{study}/table1_evidence.csv",
     log:
@@ -20,10 +19,12 @@ rule study_table:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("table1", "runfile", "simulator"),
         split=study_params,
         methods=study_methods,
         key=study_key,
         fidelity=FIDELITY,
+        paper=PAPER_FLEET,
     script:
         "../scripts/study_table.py"
 
@@ -32,7 +33,6 @@ rule table1_splits:
     """Table I over the evidence splits: every split's rows, and mean, spread and interval."""
     input:
         tables=[f"{study_dir(seed, DEFAULT_K)}/table1_evidence.csv" for seed in SPLIT_SEEDS],
-        code=library("evidence"),
     output:
         rows="results/evidence/table1_splits.csv",
         summary="results/evidence/table1_summary.csv",
@@ -53,6 +53,7 @@ rule table1_splits:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("evidence"),
         level=EVIDENCE["level"],
     script:
         "../scripts/table1_splits.py"
@@ -65,7 +66,6 @@ rule precision_curve:
         segments=[run for m in ["oracle", *SEGMENTS] for run in validation_runs(m)],
         table="results/table1_evidence.csv",
         mean="results/table1.csv",
-        code=library("evidence", "table1", "runfile"),
     output:
         report(
             "results/evidence/precision_curve.csv",
@@ -83,6 +83,7 @@ rule precision_curve:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("evidence", "table1", "runfile"),
         split=SPLIT,
         lams=EVIDENCE["precision_lams"],
     script:
@@ -93,7 +94,6 @@ rule training_fraction:
     """Table I against the number of training tasks per training system."""
     input:
         tables=[f"{study_dir(seed, k)}/table1_evidence.csv" for k, seed in FRACTION_STUDIES],
-        code=library("evidence"),
     output:
         report(
             "results/evidence/training_fraction.csv",
@@ -111,6 +111,7 @@ rule training_fraction:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("evidence"),
         level=EVIDENCE["level"],
         n_pairs=len(SYSTEMS) * len(TASKS),
         untrained=UNTRAINED_SYSTEMS,
@@ -126,9 +127,6 @@ rule fidelity_labels:
         label=solver("control_step", config["simulator"]["ocp_substeps"]),
         drive=solver("drive_control_step", config["simulator"]["ocp_substeps"]),
         rollouts=FIDELITY_ROLLOUTS,
-        code=library(
-            "fidelity", "drive_ocp", "simulator", "ilc", "ocp", "plant", "model", "codegen"
-        ),
     output:
         rows="results/evidence/fidelity_labels.csv",
         summary=report(
@@ -147,6 +145,9 @@ rule fidelity_labels:
         mem_mb=1000,
         runtime=30,
     params:
+        code=library(
+            "fidelity", "drive_ocp", "simulator", "ilc", "ocp", "plant", "model", "codegen"
+        ),
         config={k: config[k] for k in ("N", "dt", "model", "ilc", "simulation", "simulator")},
         machines=EVIDENCE["fidelity_machines"],
     script:
@@ -160,7 +161,6 @@ for figure in EVIDENCE_FIGURES:
             f"fig_{figure}"
         input:
             **EVIDENCE_FIGURE_INPUTS[figure],
-            code=library("figures"),
         output:
             png=report(
                 f"results/evidence/{figure}.png",
@@ -179,6 +179,7 @@ for figure in EVIDENCE_FIGURES:
             mem_mb=500,
             runtime=5,
         params:
+            code=library("figures"),
             figure=figure,
         script:
             "../scripts/figure.py"
@@ -189,7 +190,6 @@ rule hybrid_predict:
     input:
         predictions="{study}/predictions/{method}.json",
         oracle="results/predictions/oracle.json",
-        code=library("diagnosis", "runfile"),
     output:
         "{study}/predictions/hybrid_{part}_{method}.json",
     log:
@@ -204,6 +204,8 @@ rule hybrid_predict:
     resources:
         mem_mb=500,
         runtime=5,
+    params:
+        code=library("diagnosis", "runfile"),
     script:
         "../scripts/hybrid_predict.py"
 
@@ -212,7 +214,6 @@ rule hybrid_table:
     """Table I of each method beside its hybrid starts and the oracle (default split)."""
     input:
         **study_runs("results", HYBRID_METHODS),
-        code=library("table1", "runfile"),
     output:
         report(
             "results/evidence/hybrid.csv",
@@ -230,8 +231,10 @@ rule hybrid_table:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("table1", "runfile"),
         split=SPLIT,
         methods=HYBRID_METHODS,
+        paper=PAPER_FLEET,
     script:
         "../scripts/hybrid_table.py"
 

@@ -2,7 +2,6 @@ rule fig3_input_parametrization:
     """Fig. 3: the input parametrization tau(p), on the example run's last p."""
     input:
         run=example_run,
-        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig3_input_parametrization.png",
@@ -21,6 +20,7 @@ rule fig3_input_parametrization:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures", "tasks"),
         figure="fig3",
     script:
         "../scripts/figure.py"
@@ -30,7 +30,6 @@ rule fig5_tasks:
     """Fig. 5: the tasks' x_min, k_left and k_right."""
     input:
         run=example_run,
-        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig5_tasks.png", caption="../report/fig5.rst", category="Figures"
@@ -47,6 +46,7 @@ rule fig5_tasks:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures", "tasks"),
         figure="fig5",
         tasks=config["tasks"],
         N=config["N"],
@@ -58,7 +58,6 @@ rule fig6_benchmark_ilc:
     """Fig. 6: torque, slider displacement and J over the benchmark ILC iterations."""
     input:
         run=example_run,
-        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig6_benchmark_ilc.png",
@@ -77,6 +76,7 @@ rule fig6_benchmark_ilc:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures", "tasks"),
         figure="fig6",
     script:
         "../scripts/figure.py"
@@ -86,7 +86,6 @@ rule fig7_network:
     """Fig. 7: the network's architecture, read from the saved weights."""
     input:
         model=f"results/models/network_{FIDELITY}.pt",
-        code=library("figures"),
     output:
         png=report(
             "results/figures/fig7_network.png", caption="../report/fig7.rst", category="Figures"
@@ -103,6 +102,7 @@ rule fig7_network:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures"),
         figure="fig7",
     script:
         "../scripts/figure.py"
@@ -118,7 +118,6 @@ rule fig8_hotstart:
             system=EXAMPLE_SYSTEM,
             task=EXAMPLE_TASK,
         ),
-        code=library("figures", "tasks"),
     output:
         png=report(
             "results/figures/fig8_hotstart.png", caption="../report/fig8.rst", category="Figures"
@@ -135,6 +134,7 @@ rule fig8_hotstart:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures", "tasks"),
         figure="fig8",
     script:
         "../scripts/figure.py"
@@ -145,7 +145,6 @@ rule network_loss:
     input:
         curves=f"results/models/network_loss_{FIDELITY}.csv",
         metrics=f"results/models/network_{FIDELITY}.json",
-        code=library("figures"),
     output:
         png=report(
             "results/figures/network_loss.png",
@@ -164,6 +163,7 @@ rule network_loss:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures"),
         figure="network_loss",
     script:
         "../scripts/figure.py"
@@ -173,7 +173,6 @@ rule fig_learning_curve:
     """The network's held-out loss against the size of the simulated set (not in `all`)."""
     input:
         table="results/models/learning_curve.csv",
-        code=library("figures"),
     output:
         png="results/figures/learning_curve.png",
     log:
@@ -187,6 +186,7 @@ rule fig_learning_curve:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("figures"),
         figure="learning_curve",
     script:
         "../scripts/figure.py"

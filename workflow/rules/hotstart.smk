@@ -18,6 +18,7 @@ rule predict:
         mem_mb=1000,
         runtime=10,
     params:
+        code=predict_code,
         split=study_params,
         pairs=prediction_pairs,
         tasks=config["tasks"],
@@ -32,9 +33,6 @@ rule hotstart_ilc:
         **ILC_SOLVERS,
         rollout=pair_rollout,
         predictions="{study}/predictions/{method}.json",
-        code=library(
-            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
-        ),
     output:
         "{study}/hotstart/{method}/sys{system}/task{task}.json",
     log:
@@ -48,6 +46,9 @@ rule hotstart_ilc:
         mem_mb=500,
         runtime=5,
     params:
+        code=library(
+            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
+        ),
         pair=benchmark_pair,
     script:
         "../scripts/hotstart_ilc.py"
@@ -57,7 +58,6 @@ rule table1:
     """Table I: iterations saved and initial-motion improvement per method and system."""
     input:
         **study_runs("results", METHODS),
-        code=library("table1", "runfile"),
     output:
         csv="results/table1.csv",
         md="results/table1.md",
@@ -73,10 +73,12 @@ rule table1:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("table1", "runfile"),
         split=SPLIT,
         methods=METHODS,
         fidelity=FIDELITY,
         systems=SYSTEMS,
+        paper=PAPER_FLEET,
     script:
         "../scripts/table1.py"
 
@@ -87,7 +89,6 @@ rule diagnostics:
         **study_runs("results", METHODS),
         predictions=expand("results/predictions/{method}.json", method=METHODS),
         dataset="results/benchmark/dataset.csv",
-        code=library("diagnostics", "table1", "runfile"),
     output:
         report("results/predictions.csv", caption="../report/predictions.rst", category="Table I"),
     log:
@@ -101,6 +102,7 @@ rule diagnostics:
         mem_mb=1000,
         runtime=5,
     params:
+        code=library("diagnostics", "table1", "runfile"),
         split=SPLIT,
         methods=METHODS,
     script:

@@ -1,7 +1,5 @@
 rule build_solver:
     """Compile the NLP of one ILC step (control or correction) to a shared library."""
-    input:
-        code=library("model", "ocp", "drive_ocp", "codegen"),
     output:
         "results/solvers/{step}_rk{substeps}.so",
     log:
@@ -15,6 +13,7 @@ rule build_solver:
         mem_mb=1500,
         runtime=10,
     params:
+        code=library("model", "ocp", "drive_ocp", "codegen"),
         N=config["N"],
         dt=config["dt"],
         delay_ticks=config["simulator"]["plant_extras"]["delay_ticks"],
@@ -25,8 +24,6 @@ rule build_solver:
 
 rule build_rollout:
     """Compile the closed-loop rollout of one plant structure (machine and PID) to a library."""
-    input:
-        code=library("plant", "model", "codegen"),
     output:
         "results/solvers/rollout_{structure}.so",
     log:
@@ -40,6 +37,7 @@ rule build_rollout:
         mem_mb=500,
         runtime=5,
     params:
+        code=library("plant", "model", "codegen"),
         N=config["N"],
         dt=config["dt"],
         ticks_per_sample=config["simulation"]["ticks_per_sample"],

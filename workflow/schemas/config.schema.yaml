@@ -5,6 +5,21 @@ additionalProperties: false
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
+  range:
+    type: array
+    items: {type: number, minimum: 0}
+    minItems: 2
+    maxItems: 2
+    description: "[low, high] of a uniform draw"
+  integer_range:
+    type: array
+    items: {type: integer, minimum: 0}
+    minItems: 2
+    maxItems: 2
+    description: "[low, high] of a uniform draw of an integer"
+  ranges:
+    type: object
+    additionalProperties: {$ref: "#/$defs/range"}
   task:
     type: object
     additionalProperties: false
@@ -78,7 +93,7 @@ $defs:
           cpr: {type: integer, minimum: 4, description: "counts per revolution"}
           noise_std: {$ref: "#/$defs/nonnegative", description: "angle noise before quantization [rad]"}
 required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems,
-           split, forest, simulator, network, hotstart, evidence]
+           fleet, split, forest, simulator, network, hotstart, evidence]
 properties:
   seed: {type: integer, minimum: 0}
   N: {type: integer, minimum: 10, description: "samples per task"}
@@ -141,6 +156,49 @@ properties:
     type: array
     minItems: 1
     items: {$ref: "#/$defs/system"}
+  fleet:
+    description: "a generated fleet; machines null: the hand-written systems"
+    type: object
+    additionalProperties: false
+    required: [machines, seed, distribution]
+    properties:
+      machines:
+        type: [integer, "null"]
+        minimum: 1
+        description: "machines drawn (ids 1..machines); replaces systems when set"
+      seed: {type: integer, minimum: 0}
+      distribution:
+        type: object
+        additionalProperties: false
+        required: [mechanics, friction, drive, play, encoder]
+        properties:
+          mechanics:
+            allOf: [{$ref: "#/$defs/ranges"}]
+            required: [l1, l2, m1, J1, m2, J2, m3, Jm, b_m, b_s, g]
+            propertyNames: {enum: [l1, l2, m1, J1, m2, J2, m3, Jm, b_m, b_s, g]}
+          friction:
+            allOf: [{$ref: "#/$defs/ranges"}]
+            required: [tau_c, f_c, eps_omega, eps_v]
+            propertyNames: {enum: [tau_c, f_c, eps_omega, eps_v]}
+          drive:
+            type: object
+            additionalProperties: false
+            required: [k_t, T_lag, delay_ticks]
+            properties:
+              k_t: {$ref: "#/$defs/range"}
+              T_lag: {$ref: "#/$defs/range"}
+              delay_ticks: {$ref: "#/$defs/integer_range"}
+          play:
+            allOf: [{$ref: "#/$defs/ranges"}]
+            required: [width, stiffness, damping]
+            propertyNames: {enum: [width, stiffness, damping]}
+          encoder:
+            type: object
+            additionalProperties: false
+            required: [cpr, noise_std]
+            properties:
+              cpr: {$ref: "#/$defs/integer_range"}
+              noise_std: {$ref: "#/$defs/range"}
   split:
     type: object
     additionalProperties: false

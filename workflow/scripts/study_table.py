@@ -12,7 +12,7 @@ from hotstart.table1 import load_study_runs, table1  # noqa: E402
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
 benchmark, hot = load_study_runs(pairs, inp.benchmark, inp.hotstart, params.methods)
-table = table1(benchmark, hot)
+table = table1(benchmark, hot, paper=params.paper)
 table.insert(0, "tasks_per_system", int(params.key["k"]))
 table.insert(0, "split_seed", int(params.key["seed"]))
 table.insert(3, "fidelity", [method_fidelity(m, params.fidelity) if m.startswith("burner")

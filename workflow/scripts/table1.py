@@ -11,7 +11,7 @@ from hotstart.table1 import load_study_runs, markdown, markdown_to_html, table1 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
 benchmark, hot = load_study_runs(pairs, inp.benchmark, inp.hotstart, params.methods)
-table = table1(benchmark, hot)
+table = table1(benchmark, hot, paper=params.paper)
 write_atomic(out.csv, table.to_csv(index=False, float_format="%.6g"))
 n_bench = sum(not r["converged"] for r in benchmark.values())
 md = markdown(table, n_bench)

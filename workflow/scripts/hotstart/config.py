@@ -33,6 +33,7 @@ def validate_schema(config: dict, schema: dict) -> None:
 
 def check_config(config: dict) -> None:
     """Cross-field checks: task breakpoints, example task and system, unique system ids."""
+    check_fleet_distribution(config)
     n = int(config["N"])
     tasks = []
     for i, t in enumerate(config["tasks"]):
@@ -127,7 +128,31 @@ def check_integration_steps(config: dict) -> None:
                 "simulation/substeps_per_tick)")
 
 
+def check_fleet_distribution(config: dict) -> None:
+    """Every range of the fleet's distribution has its low end at or below its high end."""
+    from .fleet import check_distribution
+
+    bad = check_distribution(config["fleet"]["distribution"])
+    if bad:
+        key, values = bad[0].split(": ")
+        raise ConfigError(f"config key '{key}': low end above high end ({values})")
+
+
+def build_systems(config: dict) -> None:
+    """Replace ``systems`` by the generated fleet when ``fleet/machines`` is set (in place)."""
+    from .fleet import draw_fleet, is_generated
+
+    if is_generated(config):
+        check_fleet_distribution(config)
+        config["systems"] = draw_fleet(config)
+
+
 def validate(config: dict, schema_path: str | Path) -> None:
-    """Schema validation, then the cross-field checks."""
-    validate_schema(config, load_schema(schema_path))
+    """Schema validation, the generated fleet if any (validated like written systems), then the
+    cross-field checks. Builds the fleet's ``systems`` in place."""
+    schema = load_schema(schema_path)
+    validate_schema(config, schema)
+    if config["fleet"]["machines"] is not None:
+        build_systems(config)
+        validate_schema(config, schema)
     check_config(config)

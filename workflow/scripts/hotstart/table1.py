@@ -24,6 +24,7 @@ PAPER = {  # Table I of the paper, percent, by system id and "average"
     ("burner", "initial_motion"): {1: 62, 2: 68, 3: 75, "average": 68},
 }
 METRICS = ("iterations_saved", "initial_motion")
+MAX_SYSTEM_COLUMNS = 6  # more systems: the Markdown table shows the average and pooled only
 
 
 def paper_method(method: str) -> str:
@@ -62,11 +63,12 @@ def _saved(hot: list[dict], bench: list[dict]) -> dict[str, float]:
 
 
 def table1(benchmark: dict[tuple[int, int], dict],
-           hot: dict[str, dict[tuple[int, int], dict]]) -> pd.DataFrame:
-    """Tidy Table I: one row per method x metric x system (1, 2, 3, average, pooled).
+           hot: dict[str, dict[tuple[int, int], dict]], paper: bool = True) -> pd.DataFrame:
+    """Tidy Table I: one row per method x metric x system (each system, average, pooled).
 
     ``benchmark`` maps (system, task) to benchmark run records; ``hot`` maps a method to its
-    hot-started run records over the validation pairs.
+    hot-started run records over the validation pairs. ``paper``: whether the systems are the
+    paper's three machines, whose Table I values then stand beside ours (else NaN).
     """
     rows = []
     for method, runs in hot.items():
@@ -78,17 +80,18 @@ def table1(benchmark: dict[tuple[int, int], dict],
             per_system[s] = (_saved([runs[p] for p in mine], [benchmark[p] for p in mine]), mine)
         pooled = _saved([runs[p] for p in pairs], [benchmark[p] for p in pairs])
         for metric in METRICS:
-            paper = PAPER.get((paper_method(method), metric))
+            values_paper = PAPER.get((paper_method(method), metric)) if paper else None
             for s in systems:
                 values, mine = per_system[s]
                 rows.append({"method": method, "metric": metric, "system": str(s),
                              "value": values[metric],
-                             "paper": float(paper.get(s, np.nan)) if paper else np.nan,
+                             "paper": (float(values_paper.get(s, np.nan)) if values_paper
+                                       else np.nan),
                              "n_pairs": len(mine),
                              "n_not_converged": sum(not runs[p]["converged"] for p in mine)})
             rows.append({"method": method, "metric": metric, "system": "average",
                          "value": float(np.mean([per_system[s][0][metric] for s in systems])),
-                         "paper": float(paper["average"]) if paper else np.nan,
+                         "paper": float(values_paper["average"]) if values_paper else np.nan,
                          "n_pairs": len(pairs),
                          "n_not_converged": sum(not runs[p]["converged"] for p in pairs)})
             rows.append({"method": method, "metric": metric, "system": "pooled",
@@ -99,11 +102,18 @@ def table1(benchmark: dict[tuple[int, int], dict],
 
 
 def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
-    """Table I as the paper lays it out, ours beside the paper's in each cell."""
+    """Table I as the paper lays it out, ours beside the paper's in each cell.
+
+    With more than ``MAX_SYSTEM_COLUMNS`` systems only the average and pooled columns are shown
+    (the CSV keeps every system).
+    """
     names = {"direct": "Direct", "burner": "Burner-run", "mean": "Mean (baseline)",
              "copy": "Copy (baseline)", "oracle": "Oracle (ceiling)"}
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
     cols = list(table["system"].unique())
+    n_systems = sum(c.isdigit() for c in cols)
+    if n_systems > MAX_SYSTEM_COLUMNS:
+        cols = [c for c in cols if not c.isdigit()]
     head = ["", *[f"Sys. {c}" if c.isdigit() else c.capitalize() for c in cols]]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for (method, metric), block in table.groupby(["method", "metric"], sort=False):
@@ -116,10 +126,14 @@ def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     counts = [f"{names.get(m, m)} {int(b[b['system'] == 'pooled']['n_not_converged'].iloc[0])}"
               for m, b in table.groupby("method", sort=False)]
+    has_paper = bool(table["paper"].notna().any())
     lines.append("")
-    lines.append("Ours, with the paper's value in brackets. Not converged within the budget "
+    lines.append(("Ours, with the paper's value in brackets. " if has_paper else "")
+                 + "Not converged within the budget "
                  f"(counted as budget + 1): {', '.join(counts)}; benchmark "
                  f"{benchmark_not_converged} (validation pairs).")
+    if len(cols) < len(table["system"].unique()):
+        lines.append(f"The {n_systems} systems' own columns are in table1.csv.")
     return "\n".join(lines) + "\n"
 
 
