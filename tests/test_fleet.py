@@ -155,3 +155,18 @@ def test_a_generated_fleet_runs_end_to_end(fleet_study):
     split = yaml.safe_load((results / "split.json").read_text())
     assert {d["system"] for d in split["train"]} == {2, 3, 4, 5}
     assert len(split["validation"]) == 14 - 4
+
+
+def test_evidence_summary_of_a_big_fleet_shows_the_summary_columns():
+    from hotstart.evidence import summary_markdown
+
+    systems = [*(str(s) for s in range(1, 9)), "average", "pooled"]
+    summary = pd.DataFrame([{"method": "direct", "fidelity": "", "metric": m, "system": s,
+                             "mean": 1.0, "ci_low": 0.0, "ci_high": 2.0, "paper": np.nan,
+                             "n_splits": 3}
+                            for m in ("iterations_saved", "initial_motion") for s in systems])
+    md = summary_markdown(summary, systems)
+    assert "| method (fidelity): metric | Average | Pooled | splits |" in md
+    assert "Sys. 1" not in md
+    assert "Sys. 3" in summary_markdown(summary[summary.system.isin(["1", "2", "3", "average"])],
+                                        ["1", "2", "3", "average"])

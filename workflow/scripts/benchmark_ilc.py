@@ -16,8 +16,8 @@ pc = snakemake.params.pair  # noqa: F821
 control, correction = make_steps(pc, snakemake.input.control, snakemake.input.correction)  # noqa: F821
 t0 = time.perf_counter()
 run = run_pair(pc, control, correction, plant=make_plant(pc, snakemake.input.rollout))  # noqa: F821
+print(f"ILC run: {time.perf_counter() - t0:.3f} s", file=sys.stderr)  # as hotstart_ilc logs it
 record = pair_record(pc, run, method="benchmark")
-print(f"ILC run: {time.perf_counter() - t0:.3f} s", file=sys.stderr)
 for solve in run.solves:
     if not solve["success"]:
         print(f"solve failed: {solve}", file=sys.stderr)

@@ -91,7 +91,11 @@ def summarize(rows: pd.DataFrame, level: float = 0.95) -> pd.DataFrame:
 
 
 def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
-    """The summary as a Markdown table: mean [95% interval] per cell, the paper's in brackets."""
+    """The summary as a Markdown table: mean [95% interval] per cell, the paper's in brackets
+    (with more than 6 systems: the average and pooled columns only)."""
+    from .table1 import shown_systems
+
+    systems = shown_systems(systems)
     names = {"direct": "Direct", "burner": "Burner-run", "copy": "Copy (baseline)",
              "oracle": "Oracle (ceiling)", "mean": "Mean (baseline)"}
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}

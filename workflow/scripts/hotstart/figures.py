@@ -273,7 +273,9 @@ def table1_intervals(rows, summary) -> plt.Figure:
     the paper's value."""
     metrics = [("iterations_saved", "iterations saved [%]"),
                ("initial_motion", "initial-motion improvement [%]")]
-    systems = [s for s in summary["system"].unique()]
+    from .table1 import shown_systems
+
+    systems = shown_systems(list(summary["system"].unique()))
     keys = summary[["method", "fidelity"]].drop_duplicates().values.tolist()
     fig, axes = plt.subplots(len(metrics), 1, figsize=(max(7, 1.1 * len(keys) * len(systems) / 3),
                                                        7), squeeze=False)

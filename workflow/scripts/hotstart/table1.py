@@ -27,6 +27,14 @@ METRICS = ("iterations_saved", "initial_motion")
 MAX_SYSTEM_COLUMNS = 6  # more systems: the Markdown table shows the average and pooled only
 
 
+def shown_systems(systems: list[str]) -> list[str]:
+    """The system columns a table or figure shows: every system, or with more than
+    ``MAX_SYSTEM_COLUMNS`` systems only the summary columns (average, pooled)."""
+    if sum(s.isdigit() for s in systems) > MAX_SYSTEM_COLUMNS:
+        return [s for s in systems if not s.isdigit()]
+    return list(systems)
+
+
 def paper_method(method: str) -> str:
     """The paper's approach a method belongs to (every simulator variant of ``burner``)."""
     return "burner" if method.startswith("burner") else method
@@ -110,10 +118,9 @@ def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
     names = {"direct": "Direct", "burner": "Burner-run", "mean": "Mean (baseline)",
              "copy": "Copy (baseline)", "oracle": "Oracle (ceiling)"}
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
-    cols = list(table["system"].unique())
-    n_systems = sum(c.isdigit() for c in cols)
-    if n_systems > MAX_SYSTEM_COLUMNS:
-        cols = [c for c in cols if not c.isdigit()]
+    all_cols = list(table["system"].unique())
+    n_systems = sum(c.isdigit() for c in all_cols)
+    cols = shown_systems(all_cols)
     head = ["", *[f"Sys. {c}" if c.isdigit() else c.capitalize() for c in cols]]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for (method, metric), block in table.groupby(["method", "metric"], sort=False):
@@ -132,7 +139,7 @@ def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
                  + "Not converged within the budget "
                  f"(counted as budget + 1): {', '.join(counts)}; benchmark "
                  f"{benchmark_not_converged} (validation pairs).")
-    if len(cols) < len(table["system"].unique()):
+    if len(cols) < len(all_cols):
         lines.append(f"The {n_systems} systems' own columns are in table1.csv.")
     return "\n".join(lines) + "\n"
 
