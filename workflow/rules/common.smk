@@ -57,6 +57,17 @@ def solver(step, substeps):
     return f"results/solvers/{step}_rk{substeps}.so"
 
 
+# Relative size of each step's NLP at equal RK4 substeps (its compile time grows with it).
+STEP_SIZE = {"control_step": 0, "correction_step": 1, "drive_control_step": 2}
+
+
+def compile_priority(wildcards):
+    """Longest compile first, so that the two cores finish the build stage together: gcc time
+    grows with the RK4 substeps and the step's NLP (control_step_rk1 4 s, correction_step_rk1
+    6 s, control_step_rk2 9 s measured)."""
+    return 10 * int(wildcards.substeps) + STEP_SIZE[wildcards.step]
+
+
 ILC_SOLVERS = {
     "control": solver("control_step", config["ilc"]["model_substeps"]),
     "correction": solver("correction_step", config["ilc"]["model_substeps"]),

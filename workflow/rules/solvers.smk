@@ -6,6 +6,7 @@ rule build_solver:
         "results/logs/build_solver/{step}_rk{substeps}.log",
     benchmark:
         "results/benchmarks/build_solver/{step}_rk{substeps}.tsv"
+    priority: compile_priority
     conda:
         STUDY_ENV
     threads: 1
