@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import subprocess
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -18,6 +17,8 @@ def compile_c(write_c: Callable[[str], None], library: str | os.PathLike,
     ``write_c`` writes the C file ``name`` into the working directory (CasADi's code generators
     write there). The compiler is ``compiler``, else ``$CC``, else gcc.
     """
+    import subprocess  # here, not at the top: every ILC job imports this module, none compiles
+
     with tempfile.TemporaryDirectory() as tmp:
         c_file = "code.c"
         cwd = os.getcwd()

@@ -8,7 +8,6 @@ import os
 import platform
 import sys
 import tempfile
-from importlib import metadata
 from pathlib import Path
 
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
@@ -53,7 +52,11 @@ def package_versions() -> dict[str, str]:
         if module is None:
             continue
         version = getattr(module, "__version__", None)
-        out[name] = str(version) if version else metadata.version(name)
+        if not version:  # rare: an installed-package lookup (importlib.metadata costs 11 ms)
+            from importlib import metadata
+
+            version = metadata.version(name)
+        out[name] = str(version)
     return out
 
 
