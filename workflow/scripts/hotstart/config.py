@@ -6,6 +6,7 @@ from pathlib import Path
 
 import yaml
 
+from .fleet import is_generated
 from .model import ModelParams
 from .tasks import Task
 
@@ -134,8 +135,8 @@ def check_fleet_distribution(config: dict) -> None:
 
     bad = check_distribution(config["fleet"]["distribution"])
     if bad:
-        key, values = bad[0].split(": ")
-        raise ConfigError(f"config key '{key}': low end above high end ({values})")
+        key, low, high = bad[0]
+        raise ConfigError(f"config key '{key}': low end {low} above high end {high}")
 
 
 def build_systems(config: dict) -> None:
@@ -152,7 +153,7 @@ def validate(config: dict, schema_path: str | Path) -> None:
     cross-field checks. Builds the fleet's ``systems`` in place."""
     schema = load_schema(schema_path)
     validate_schema(config, schema)
-    if config["fleet"]["machines"] is not None:
+    if is_generated(config):
         build_systems(config)
         validate_schema(config, schema)
     check_config(config)

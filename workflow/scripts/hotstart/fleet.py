@@ -58,9 +58,9 @@ def draw_fleet(config: dict) -> list[dict]:
             for i in range(1, int(fleet["machines"]) + 1)]
 
 
-def check_distribution(distribution: dict) -> list[str]:
-    """Messages naming each range whose low end exceeds its high end."""
-    return [f"fleet/distribution/{part}/{key}: {lo} > {hi}"
+def check_distribution(distribution: dict) -> list[tuple[str, float, float]]:
+    """(config key, low, high) of each range whose low end exceeds its high end."""
+    return [(f"fleet/distribution/{part}/{key}", lo, hi)
             for part, keys in PARTS.items() for key in keys
             for lo, hi in [distribution[part][key]] if float(lo) > float(hi)]
 
