@@ -114,8 +114,9 @@ systems:
 # A generated fleet (`config/fleet100.yaml`): with `machines` set, `systems` above is replaced by
 # that many machines with ids 1..machines, drawn from the product's own spread below: each
 # parameter uniform in [low, high] (integers: uniform over the integers in it), rounded to 5
-# significant digits; machine i from the stream SeedSequence([seed, i]), so a larger fleet keeps
-# the machines of a smaller one. The ranges enclose the three machines above with some margin;
+# significant digits; each parameter of machine i from its own stream SeedSequence([seed, i,
+# part, key]), so a larger fleet keeps the machines of a smaller one and a change to one range
+# leaves the other draws alone. The ranges enclose the three machines above with some margin;
 # they are not the randomized simulator's assumptions (`simulator`), which are normal around
 # P-hat. The PID is the rigs' known controller (`simulator/pid`). What was drawn is written to
 # results/fleet.yaml. Table I shows the paper's values only beside the hand-written machines.

@@ -168,5 +168,25 @@ def test_evidence_summary_of_a_big_fleet_shows_the_summary_columns():
     md = summary_markdown(summary, systems)
     assert "| method (fidelity): metric | Average | Pooled | splits |" in md
     assert "Sys. 1" not in md
+    assert "8 systems' own columns are in table1_summary.csv" in md and "brackets" not in md
     assert "Sys. 3" in summary_markdown(summary[summary.system.isin(["1", "2", "3", "average"])],
                                         ["1", "2", "3", "average"])
+
+
+def test_a_change_to_one_range_redraws_that_parameter_only():
+    base = draw_fleet(fleet_config(6))
+    config = fleet_config(6)
+    config["fleet"]["distribution"]["drive"]["delay_ticks"] = [2, 3]
+    changed = draw_fleet(config)
+    for a, b in zip(base, changed, strict=True):
+        assert {**a["drive"], "delay_ticks": 0} == {**b["drive"], "delay_ticks": 0}
+        assert a["play"] == b["play"] and a["encoder"] == b["encoder"]
+    assert {m["drive"]["delay_ticks"] for m in changed} == {2, 3}
+
+
+@pytest.mark.parametrize("bad", [[float("inf"), 1.0], [0.1, float("nan")]])
+def test_a_non_finite_range_is_refused_naming_the_key(bad):
+    config = fleet_config(3)
+    config["fleet"]["distribution"]["friction"]["tau_c"] = bad
+    with pytest.raises(ConfigError, match="'fleet/distribution/friction/tau_c'"):
+        validate(config, SCHEMA)

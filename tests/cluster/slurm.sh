@@ -295,7 +295,9 @@ cmd_stop() {
   # stopped controller retries for MessageTimeout: the SLURM executor plugin runs `scontrol show
   # config` at every Snakemake start, local runs and dry runs included, which then cost 9 s more.
   # With MessageTimeout=1 such a client fails at once; `start` rewrites the conf.
-  if [ -f "$CONF" ]; then sed -i 's/^MessageTimeout=.*/MessageTimeout=1/' "$CONF"; fi
+  if [ -f "$CONF" ] && ! pid_alive slurmctld && ! pid_alive slurmd; then
+    sed -i 's/^MessageTimeout=.*/MessageTimeout=1/' "$CONF"
+  fi
   return 0
 }
 

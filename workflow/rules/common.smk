@@ -11,6 +11,7 @@ sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.config import build_systems, check_config  # noqa: E402
 from hotstart.fleet import fleet_document, is_generated  # noqa: E402
+from hotstart.runtime import module_closure  # noqa: E402
 from hotstart.simulator import burner_method, method_fidelity, rollout_structures  # noqa: E402
 from hotstart.split import split_document  # noqa: E402
 from hotstart.study import (  # noqa: E402
@@ -93,12 +94,14 @@ def _digest(module):
     return hashlib.sha256((LIBRARY / f"{module}.py").read_bytes()).hexdigest()[:16]
 
 
+@functools.lru_cache(maxsize=None)
 def library(*modules):
-    """The library modules a job depends on, by content, as a ``params`` value: a change to one
-    of them reruns the job (Snakemake's params trigger). Content, not mtime, so a checkout or a
-    copy that leaves the code as it was reruns nothing; and thousands of ILC jobs plan without
-    nine code files each to look up and stat."""
-    return {m: _digest(m) for m in modules}
+    """The library modules a job depends on, by content, as a ``params`` value: ``modules`` (the
+    ones the rule's script imports, and those it imports lazily and uses) and everything they
+    import, each with a digest of its source. A change to one of them reruns the job (Snakemake's
+    params trigger). Content, not mtime, so a checkout or a copy that leaves the code as it was
+    reruns nothing; and thousands of ILC jobs plan without code files to look up and stat."""
+    return {m: _digest(m) for m in module_closure(LIBRARY, modules)}
 
 
 def benchmark_runs(wildcards=None):
@@ -266,12 +269,12 @@ def predict_code(wildcards):
     """The library modules a method's predictions use."""
     method = wildcards.method
     if method == "direct":
-        return library("predict", "forest")
+        return library("predict", "forest", "runtime")
     if method.startswith("burner"):
-        return library("predict", "network", "burner_data")
+        return library("predict", "network", "burner_data", "runtime")
     if method.startswith("segment"):
-        return library("predict", "evidence", "runfile")
-    return library("predict", "training", "evidence")
+        return library("predict", "evidence", "runfile", "runtime")
+    return library("predict", "training", "evidence", "runtime")
 
 
 SPLIT_SEEDS = [int(s) for s in EVIDENCE["split_seeds"]]

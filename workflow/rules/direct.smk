@@ -14,6 +14,7 @@ rule fleet:
         mem_mb=200,
         runtime=2,
     params:
+        code=library("runtime"),
         fleet=fleet_document(config),
     script:
         "../scripts/fleet.py"
@@ -34,6 +35,7 @@ rule split:
         mem_mb=200,
         runtime=2,
     params:
+        code=library("runtime"),
         split=study_params,
     script:
         "../scripts/split.py"

@@ -53,7 +53,7 @@ rule table1_splits:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("evidence"),
+        code=library("evidence", "table1", "runtime"),
         level=EVIDENCE["level"],
     script:
         "../scripts/table1_splits.py"
@@ -111,7 +111,7 @@ rule training_fraction:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("evidence"),
+        code=library("evidence", "runtime"),
         level=EVIDENCE["level"],
         n_pairs=len(SYSTEMS) * len(TASKS),
         untrained=UNTRAINED_SYSTEMS,
@@ -179,7 +179,7 @@ for figure in EVIDENCE_FIGURES:
             mem_mb=500,
             runtime=5,
         params:
-            code=library("figures"),
+            code=library("figures", "runfile", "table1"),
             figure=figure,
         script:
             "../scripts/figure.py"

@@ -7,6 +7,8 @@ from hotstart.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
+import sys  # noqa: E402
+
 import pandas as pd  # noqa: E402
 
 from hotstart.evidence import t_interval  # noqa: E402
@@ -22,6 +24,8 @@ scopes = {"average": "validation pairs (average)"}
 untrained = [str(s) for s in params.untrained]
 if len(untrained) == 1:
     scopes[untrained[0]] = f"system {untrained[0]} alone (never trained on)"
+else:  # per-system rows cannot be pooled over several held-out systems here
+    print(f"{len(untrained)} systems are never trained on: no held-out scope", file=sys.stderr)
 validation_pairs = rows[rows["system"] == "average"].groupby("tasks_per_system")["n_pairs"].first()
 out = []
 for (k, method, metric, system), block in rows.groupby(

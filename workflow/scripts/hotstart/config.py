@@ -130,13 +130,14 @@ def check_integration_steps(config: dict) -> None:
 
 
 def check_fleet_distribution(config: dict) -> None:
-    """Every range of the fleet's distribution has its low end at or below its high end."""
+    """Every range of the fleet's distribution is finite, its low end at or below its high end."""
     from .fleet import check_distribution
 
     bad = check_distribution(config["fleet"]["distribution"])
     if bad:
         key, low, high = bad[0]
-        raise ConfigError(f"config key '{key}': low end {low} above high end {high}")
+        raise ConfigError(f"config key '{key}': [{low}, {high}] is not a finite range with "
+                          "low <= high")
 
 
 def build_systems(config: dict) -> None:

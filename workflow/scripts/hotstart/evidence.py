@@ -95,7 +95,7 @@ def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
     (with more than 6 systems: the average and pooled columns only)."""
     from .table1 import shown_systems
 
-    systems = shown_systems(systems)
+    all_systems, systems = list(systems), shown_systems(systems)
     names = {"direct": "Direct", "burner": "Burner-run", "copy": "Copy (baseline)",
              "oracle": "Oracle (ceiling)", "mean": "Mean (baseline)"}
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
@@ -118,6 +118,9 @@ def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
         n = int(block["n_splits"].max())
         lines.append(f"| {names.get(method, method)}{fid}: {labels[metric]} | "
                      + " | ".join(cells) + f" | {n} |")
-    lines += ["", "Percent: mean over splits [Student-t 95% interval of the mean], the paper's "
-              "value in brackets."]
+    paper = ", the paper's value in brackets" if summary["paper"].notna().any() else ""
+    lines += ["", f"Percent: mean over splits [Student-t 95% interval of the mean]{paper}."]
+    if len(systems) < len(all_systems):
+        lines.append(f"The {len(all_systems) - len(systems)} systems' own columns are in "
+                     "table1_summary.csv.")
     return "\n".join(lines) + "\n"

@@ -306,8 +306,9 @@ def table1_intervals(rows, summary) -> plt.Figure:
                            fontsize=7)
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=7, ncol=len(systems) + 1, loc="lower left")
+    star = ", the paper's value (star)" if summary["paper"].notna().any() else ""
     axes[0, 0].set_title("Table I over splits: split values (dots), mean and Student-t 95% "
-                         "interval (bars), the paper's value (star)")
+                         f"interval (bars){star}")
     fig.tight_layout()
     return fig
 

@@ -6,11 +6,14 @@ integers in it), rounded to 5 significant digits. It is the product's spread, no
 simulator's assumption (``simulator``): a fleet drawn from the simulator's own distribution would
 be in-distribution by construction. The PID is the rigs' known controller (``simulator/pid``).
 
-Machine ``i`` (ids 1..M) draws from its own stream ``SeedSequence([fleet/seed, i])``, so a larger
-fleet keeps the machines of a smaller one.
+Parameter ``k`` (in the order of ``PARTS``) of machine ``i`` (ids 1..M) draws from its own stream
+``SeedSequence([fleet/seed, i, part, key])``: a larger fleet keeps the machines of a smaller one,
+and a change to one range leaves every other parameter's draws as they were.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -37,11 +40,12 @@ def _round(value: float, digits: int = 5) -> float:
 
 def draw_machine(distribution: dict, pid: dict, seed: int, system: int) -> dict:
     """One ``systems`` entry with id ``system`` drawn from ``distribution``."""
-    rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(system)]))
     entry: dict = {"id": int(system)}
-    for part, keys in PARTS.items():
+    for i, (part, keys) in enumerate(PARTS.items()):
         entry[part] = {}
-        for key in keys:
+        for j, key in enumerate(keys):
+            # one stream per parameter: a change to one range leaves the others' draws alone
+            rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(system), i, j]))
             low, high = distribution[part][key]
             if (part, key) in INTEGERS:
                 entry[part][key] = int(rng.integers(int(low), int(high), endpoint=True))
@@ -59,10 +63,12 @@ def draw_fleet(config: dict) -> list[dict]:
 
 
 def check_distribution(distribution: dict) -> list[tuple[str, float, float]]:
-    """(config key, low, high) of each range whose low end exceeds its high end."""
+    """(config key, low, high) of each range that is not finite or whose low end exceeds its
+    high end."""
     return [(f"fleet/distribution/{part}/{key}", lo, hi)
             for part, keys in PARTS.items() for key in keys
-            for lo, hi in [distribution[part][key]] if float(lo) > float(hi)]
+            for lo, hi in [distribution[part][key]]
+            if not (math.isfinite(float(lo)) and math.isfinite(float(hi))) or float(lo) > float(hi)]
 
 
 def fleet_document(config: dict) -> dict:

@@ -16,6 +16,8 @@ if TYPE_CHECKING:
 
 TASK_KEYS = ("x_min", "k_left", "k_right")
 
+SWAP_MACHINES = 6  # burner runs swapped in for the diagnostics (predict_burner)
+
 
 def _document(method: str, pairs: list[tuple[int, int]], p: np.ndarray,
               theta: np.ndarray) -> dict:
@@ -38,14 +40,16 @@ def predict_burner(net: TrainedNetwork, burners: dict[int, np.ndarray],
                    pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
     """The network on each machine's known burner run and the task parameters.
 
-    Each pair also gets ``p_with_burner_of``: the p predicted with every known machine's burner
-    run in place of its own, which shows how much the prediction depends on the burner run.
+    Each pair also gets ``p_with_burner_of``: the p predicted with another known machine's burner
+    run in place of its own, which shows how much the prediction depends on the burner run: for
+    the first ``SWAP_MACHINES`` machines (all of the paper's three; a large fleet's every pair
+    would otherwise carry one p per machine, and every hot-start job reads the document).
     """
     burner = np.array([burners[s] for s, _ in pairs])
     task = np.array([[tasks[t - 1][k] for k in TASK_KEYS] for _, t in pairs], dtype=float)
     p, theta = net.predict(burner, task)
     doc = _document("burner", pairs, p, theta)
-    for s_other, run in burners.items():
+    for s_other, run in list(burners.items())[:SWAP_MACHINES]:
         p_other, _ = net.predict(np.tile(run, (len(pairs), 1)), task)
         for entry, row in zip(doc["pairs"], p_other, strict=True):
             entry.setdefault("p_with_burner_of", {})[str(s_other)] = [float(v) for v in row]
