@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from .fleet import is_generated
+from .fleet import check_distribution, draw_fleet, is_generated
 from .model import ModelParams
 from .tasks import Task
 
@@ -131,8 +131,6 @@ def check_integration_steps(config: dict) -> None:
 
 def check_fleet_distribution(config: dict) -> None:
     """Every range of the fleet's distribution is finite, its low end at or below its high end."""
-    from .fleet import check_distribution
-
     bad = check_distribution(config["fleet"]["distribution"])
     if bad:
         key, low, high = bad[0]
@@ -142,8 +140,6 @@ def check_fleet_distribution(config: dict) -> None:
 
 def build_systems(config: dict) -> None:
     """Replace ``systems`` by the generated fleet when ``fleet/machines`` is set (in place)."""
-    from .fleet import draw_fleet, is_generated
-
     if is_generated(config):
         check_fleet_distribution(config)
         config["systems"] = draw_fleet(config)

@@ -99,4 +99,3 @@ def module_closure(folder: str | os.PathLike, modules: tuple[str, ...]) -> list[
             if isinstance(node, ast.ImportFrom) and node.level == 1:
                 todo += [node.module.split(".")[0]] if node.module else [a.name for a in node.names]
     return sorted(seen)
-
