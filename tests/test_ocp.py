@@ -79,3 +79,42 @@ def test_correction_recovers_input_error(steps):
     assert np.abs(sol.theta_model - theta_meas).max() < 1e-4
     # alpha of the last sample does not act on the angle; the rest is recovered.
     assert np.abs(sol.alpha[:-2] - alpha_true[:-2]).max() < 0.05
+
+
+@pytest.mark.parametrize("step", ["control", "correction", "drive"])
+def test_step_without_parameter_derivatives_gives_the_same_derivatives(step, monkeypatch):
+    """F is differentiable in x and u only (model.STEP_OPTIONS): the NLP's constraint Jacobian
+    and Lagrangian Hessian, as IPOPT gets them, equal those of a fully differentiable F."""
+    import casadi as ca
+
+    import hotstart.drive_ocp as drive_ocp
+    import hotstart.model as model
+    from hotstart.ocp import CorrectionStep
+
+    n, dt = 25, 1e-3
+    cls = {"control": ControlStep, "correction": CorrectionStep,
+           "drive": drive_ocp.DriveControlStep}[step]
+
+    def derivatives() -> tuple[list[np.ndarray], int]:
+        solver = ca.nlpsol("s", "ipopt", cls(n, dt, substeps=2, library=None).nlp())
+        rng = np.random.default_rng(3)
+        x = np.pi + rng.uniform(-0.5, 0.5, solver.size1_in("x0"))
+        mp = ModelParams(tau_c=0.02, f_c=0.5).vector()
+        data = {"control": [rng.uniform(-0.2, 0.2, 5 * n), mp],
+                "correction": [rng.uniform(-0.2, 0.2, 3 * n), mp, [1e-3, 0.3, 0.3]],
+                "drive": [rng.uniform(-0.2, 0.2, 5 * n), mp, [5e-3, mp[0], mp[1]]]}[step]
+        p = np.concatenate(data)
+        lam = rng.normal(size=solver.size1_out("lam_g"))
+        jac = solver.get_function("nlp_jac_g")(x, p)[1]
+        hess = solver.get_function("nlp_hess_l")(x, p, 1.0, lam)
+        code = len(solver.get_function("nlp_hess_l").serialize())
+        return [np.array(ca.densify(m)) for m in (jac, hess)], code
+
+    fast, fast_size = derivatives()
+    monkeypatch.setattr(model, "STEP_OPTIONS", {})
+    monkeypatch.setattr(drive_ocp, "DRIVE_STEP_OPTIONS", {})
+    full, full_size = derivatives()
+    for a, b in zip(fast, full, strict=True):
+        assert np.all(np.isfinite(a)) and np.any(a != 0)
+        np.testing.assert_array_equal(a, b)
+    assert fast_size < full_size  # less derivative code

@@ -73,11 +73,16 @@ def segments(delay_ticks: int, ticks_per_sample: int) -> int:
     return 1 if delay_ticks % ticks_per_sample == 0 else ticks_per_sample
 
 
+# As model.STEP_OPTIONS: the drive step is differentiable in x and u only, not in mp and T_lag.
+DRIVE_STEP_OPTIONS = {"is_diff_in": [True, True, False, False]}
+
+
 def drive_step(dt: float, substeps: int, n_in: int = 1) -> ca.Function:
     """One sample F(x, u, mp, T_lag) -> x_next with x = [theta, omega, tau_m].
 
     ``u`` holds ``n_in`` commands, each held over 1/n_in of the sample with substeps / n_in RK4
-    steps; the lag is exact over each of them (see the module docstring).
+    steps; the lag is exact over each of them (see the module docstring). Differentiable in x
+    and u only, as ``model.rk4_step``.
     """
     if substeps % n_in:
         raise ValueError(f"substeps ({substeps}) must be a multiple of the inputs per sample "
@@ -104,7 +109,7 @@ def drive_step(dt: float, substeps: int, n_in: int = 1) -> ca.Function:
             mech = mech + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
             tau_m = end
     return ca.Function("F_drive", [x, u, mp, t_lag], [ca.vertcat(mech, tau_m)],
-                       ["x", "u", "mp", "T_lag"], ["x_next"])
+                       ["x", "u", "mp", "T_lag"], ["x_next"], DRIVE_STEP_OPTIONS)
 
 
 def delay_indices(n: int, delay_ticks: int, ticks_per_sample: int) -> tuple[int, np.ndarray]:

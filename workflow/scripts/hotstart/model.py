@@ -158,8 +158,17 @@ def energy() -> ca.Function:
     return ca.Function("energy", [x, mp], [kinetic + potential])
 
 
+# Options of the step F: the OCPs take the model parameters as data, so F is differentiable in x
+# and u only. CasADi then generates no derivative code for mp: the NLPs' Jacobians and Hessians are
+# the same to the bit, and compile in half the time (tests/test_ocp.py).
+STEP_OPTIONS = {"is_diff_in": [True, True, False]}
+
+
 def rk4_step(f: ca.Function, dt: float, substeps: int = 1) -> ca.Function:
-    """Discrete step F(x, u, mp) over dt with ``substeps`` RK4 steps, u held constant."""
+    """Discrete step F(x, u, mp) over dt with ``substeps`` RK4 steps, u held constant.
+
+    F is differentiable in x and u only: derivatives with respect to mp are zero.
+    """
     x = ca.SX.sym("x", f.size1_in(0))
     u = ca.SX.sym("u", f.size1_in(1))
     mp = ca.SX.sym("mp", f.size1_in(2))
@@ -171,7 +180,7 @@ def rk4_step(f: ca.Function, dt: float, substeps: int = 1) -> ca.Function:
         k3 = f(xk + h / 2 * k2, u, mp)
         k4 = f(xk + h * k3, u, mp)
         xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("F", [x, u, mp], [xk], ["x", "u", "mp"], ["x_next"])
+    return ca.Function("F", [x, u, mp], [xk], ["x", "u", "mp"], ["x_next"], STEP_OPTIONS)
 
 
 def simulate(
