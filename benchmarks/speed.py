@@ -2,7 +2,9 @@
 
 Usage: python benchmarks/speed.py [--runs 5] [--skip-stage]
 Medians. The control and correction steps are timed inside real ILC runs of the example pair
-(system 1), so the control step is dual-warm-started as in the study. The stage time runs the
+(system 1), so the control step is dual-warm-started as in the study. A simulated sample is one
+virtual machine of the randomized simulated set (its cold label solve and its burner run), timed
+alone: in the study, `simulate` shares the two cores with other jobs. The stage time runs the
 benchmark stage (solvers + 72 ILC jobs + dataset) of a copy of the workflow in a temporary
 folder with `snakemake --cores 2`. Figures vary by about 20% run to run on a shared machine.
 """
@@ -22,10 +24,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
+import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
+from hotstart.burner import default_parameters  # noqa: E402
+from hotstart.model import ModelParams  # noqa: E402
 from hotstart.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
 from hotstart.plant import compile_rollout  # noqa: E402
+from hotstart.simulator import rollout_structures, simulate_samples  # noqa: E402
 from hotstart.study import (  # noqa: E402
     example_task_number,
     make_plant,
@@ -34,12 +40,14 @@ from hotstart.study import (  # noqa: E402
     plant_structure,
     run_pair,
 )
+from hotstart.tasks import Task  # noqa: E402
 
 TARGETS_MS = {
     "control step": 14.0,
     "correction step": 7.0,
     "plant rollout": 5.0,
     "10-iteration ILC run": 300.0,
+    "simulated sample": 30.0,
     "build stage": 15000.0,
 }
 
@@ -87,6 +95,31 @@ def ilc_pieces(label: str, pc: dict, libs: dict, rollout: str | None, runs: int)
                     "10-iteration ILC run")]
 
 
+def simulated_sample(config: dict, tmp: str, control_library: str, batches: int) -> list:
+    """Compile the label solver and the simulator's rollouts; median time per simulated sample
+    over ``batches`` batches of 10 samples."""
+    n, dt = int(config["N"]), float(config["dt"])
+    substeps = int(config["simulator"]["ocp_substeps"])
+    label_library = f"{tmp}/label.so"
+    rows = [(f"compile the label solver (control step, RK4 x{substeps}, gcc -O1)",
+             1e3 * wall(lambda: compile_solver(ControlStep, label_library, n, dt, substeps)),
+             None)]
+    tps = int(config["simulation"]["ticks_per_sample"])
+    rollouts = {}
+    for structure in rollout_structures(config):
+        rollouts[structure.key] = f"{tmp}/rollout_{structure.key}.so"
+        compile_rollout(structure, rollouts[structure.key], dt / tps, n * tps)
+    label = ControlStep(n, dt, substeps, library=label_library)
+    default = default_parameters(ControlStep(n, dt, library=control_library),
+                                 ModelParams.from_dict(config["model"]),
+                                 Task.from_dict(config["example_task"]))
+    times = [wall(lambda b=b: simulate_samples(config, np.arange(10 * b, 10 * b + 10), label,
+                                               default, rollouts)) / 10 for b in range(batches)]
+    rows.append(("simulated sample (label solve and burner run, alone)", median_ms(times),
+                 "simulated sample"))
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="ILC runs per setting")
@@ -113,6 +146,7 @@ def main() -> None:
         rows += ilc_pieces("reference (compiled NLPs, primal warm start, rollout in CasADi)",
                            reference, libs, None, args.runs)
         rows += ilc_pieces("in-memory MX, rollout in CasADi", pc, {}, None, 1)
+        rows += simulated_sample(config, tmp, libs["control_step"], args.runs)
         startup = (
             "import sys; sys.path.insert(0, 'workflow/scripts');"
             "from hotstart.study import make_plant, make_steps, pair_config; import yaml;"
@@ -140,7 +174,8 @@ def main() -> None:
     width = max(len(r[0]) for r in rows)
     print(f"{'piece':<{width}}  {'median ms':>10}  target")
     for name, ms, key in rows:
-        target = TARGETS_MS.get(key) if key and ("study's" in name or "stage" in name) else None
+        shown = "study's" in name or "stage" in name or "simulated" in name
+        target = TARGETS_MS.get(key) if key and shown else None
         verdict = "" if target is None else f"<= {target:g} ms: {'hit' if ms <= target else 'miss'}"
         print(f"{name:<{width}}  {ms:10.1f}  {verdict}")
 
