@@ -64,8 +64,8 @@ STEP_SIZE = {"control_step": 0, "correction_step": 1, "drive_control_step": 2}
 
 def compile_priority(wildcards):
     """Longest compile first, so that the two cores finish the build stage together: gcc time
-    grows with the RK4 substeps and the step's NLP (control_step_rk1 4 s, correction_step_rk1
-    6 s, control_step_rk2 9 s measured)."""
+    grows with the RK4 substeps and the step's NLP (control_step_rk1 2.2 s, correction_step_rk1
+    3.1 s, control_step_rk2 5.1 s measured)."""
     return 10 * int(wildcards.substeps) + STEP_SIZE[wildcards.step]
 
 
