@@ -160,7 +160,8 @@ def energy() -> ca.Function:
 
 # Options of the step F: the OCPs take the model parameters as data, so F is differentiable in x
 # and u only. CasADi then generates no derivative code for mp: the NLPs' Jacobians and Hessians are
-# the same to the bit, and compile in half the time (tests/test_ocp.py).
+# the same to the bit, and compile in half the time (tests/test_ocp.py). The price: CasADi's
+# sensitivities to those parameters (nlpsol's lam_p) would read zero; the study never uses them.
 STEP_OPTIONS = {"is_diff_in": [True, True, False]}
 
 
