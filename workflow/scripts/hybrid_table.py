@@ -11,5 +11,5 @@ from hotstart.table1 import load_study_runs, table1  # noqa: E402
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
 benchmark, hot = load_study_runs(pairs, inp.benchmark, inp.hotstart, params.methods)
-write_atomic(snakemake.output[0], table1(benchmark, hot, paper=params.paper).to_csv(index=False,  # noqa: F821
-                                                                  float_format="%.6g"))
+table = table1(benchmark, hot, paper=params.paper)
+write_atomic(snakemake.output[0], table.to_csv(index=False, float_format="%.6g"))  # noqa: F821
