@@ -83,8 +83,8 @@ def test_correction_recovers_input_error(steps):
 
 @pytest.mark.parametrize("step", ["control", "correction", "drive"])
 def test_step_without_parameter_derivatives_gives_the_same_derivatives(step, monkeypatch):
-    """F is differentiable in x and u only (model.STEP_OPTIONS): the NLP's constraint Jacobian
-    and Lagrangian Hessian, as IPOPT gets them, equal those of a fully differentiable F."""
+    """F is differentiable in x and u only (model.STEP_DERIVATIVES "ad"): the NLP's constraint
+    Jacobian and Lagrangian Hessian, as IPOPT gets them, equal those of a fully differentiable F."""
     import casadi as ca
 
     import hotstart.drive_ocp as drive_ocp
@@ -110,11 +110,92 @@ def test_step_without_parameter_derivatives_gives_the_same_derivatives(step, mon
         code = len(solver.get_function("nlp_hess_l").serialize())
         return [np.array(ca.densify(m)) for m in (jac, hess)], code
 
+    monkeypatch.setattr(model, "STEP_DERIVATIVES", "ad")
     fast, fast_size = derivatives()
-    monkeypatch.setattr(model, "STEP_OPTIONS", {})
+    monkeypatch.setattr(model, "STEP_DERIVATIVES", "full")
     monkeypatch.setattr(drive_ocp, "DRIVE_STEP_OPTIONS", {})
     full, full_size = derivatives()
     for a, b in zip(fast, full, strict=True):
         assert np.all(np.isfinite(a)) and np.any(a != 0)
         np.testing.assert_array_equal(a, b)
     assert fast_size < full_size  # less derivative code
+
+
+def _nlp_derivatives(step: type, n: int, substeps: int) -> tuple[np.ndarray, np.ndarray]:
+    """The constraint Jacobian and Lagrangian Hessian that IPOPT gets, at a random point."""
+    import casadi as ca
+
+    solver = ca.nlpsol("s", "ipopt", step(n, 1e-3, substeps=substeps, library=None).nlp())
+    rng = np.random.default_rng(5)
+    x = np.pi + rng.uniform(-0.5, 0.5, solver.size1_in("x0"))
+    mp = ModelParams(tau_c=0.02, f_c=0.5).vector()
+    if step.name == "correction_step":
+        p = np.concatenate([rng.uniform(-0.2, 0.2, 3 * n), mp, [1e-3, 0.3, 0.3]])
+    else:
+        p = np.concatenate([rng.uniform(-0.2, 0.2, 5 * n), mp])
+    lam = rng.normal(size=solver.size1_out("lam_g"))
+    jac = solver.get_function("nlp_jac_g")(x, p)[1]
+    hess = solver.get_function("nlp_hess_l")(x, p, 1.0, lam)
+    return np.array(ca.densify(jac)), np.array(ca.densify(hess))
+
+
+@pytest.mark.parametrize("step,substeps", [("control", 1), ("control", 2), ("correction", 1)])
+def test_built_step_derivatives_give_the_nlp_casadi_ads_derivatives(step, substeps, monkeypatch):
+    """With F's built derivatives (model.STEP_DERIVATIVES "built") the NLP's constraint Jacobian
+    and Lagrangian Hessian, as IPOPT gets them, equal those of CasADi's own AD to the bit."""
+    import hotstart.model as model
+    from hotstart.ocp import CorrectionStep
+
+    cls = {"control": ControlStep, "correction": CorrectionStep}[step]
+    built = _nlp_derivatives(cls, 30, substeps)
+    monkeypatch.setattr(model, "STEP_DERIVATIVES", "ad")
+    ad = _nlp_derivatives(cls, 30, substeps)
+    for a, b in zip(built, ad, strict=True):
+        assert np.any(b != 0)
+        np.testing.assert_array_equal(a, b)
+
+
+def test_built_step_derivatives_are_the_ones_casadi_uses(monkeypatch):
+    """CasADi takes F's derivatives in more than 3 directions from its cache (see
+    model.STEP_DERIVATIVES). For unit seeds, the NLPs' kind, they equal AD's to the bit; for
+    random seeds, adjoint seeds' own directions included, to rounding."""
+    import hotstart.model as model
+
+    mp = ModelParams(tau_c=0.02, f_c=0.5).vector()
+
+    def derivatives() -> tuple[list[str], list[np.ndarray]]:
+        f = model.rk4_step(model.dynamics(), 1e-3, 2)
+        funs = (f.forward(5), f.reverse(1).forward(5), f.reverse(1).forward(3))
+        values = []
+        seeds = np.random.default_rng(12)
+        for unit in (True, False):
+            x, u = np.pi + seeds.uniform(-1, 1, 2), seeds.uniform(-0.3, 0.3, 1)
+            for g in funs:
+                args = [x, u, mp]
+                for i in range(3, g.n_in()):
+                    shape = g.sparsity_in(i).shape
+                    if unit and g.name_in(i) in ("fwd_x", "fwd_u"):
+                        col = np.arange(shape[1]) % 3 - (2 if g.name_in(i) == "fwd_u" else 0)
+                        args.append((np.arange(shape[0])[:, None] == col).astype(float))
+                    elif unit and g.name_in(i) == "fwd_adj_x_next":
+                        args.append(np.zeros(shape))
+                    else:
+                        args.append(seeds.normal(size=shape))
+                values += [np.array(v) for i, v in enumerate(g.call(args))
+                           if not g.name_out(i).endswith("_mp")]  # structurally zero
+        return [g.class_name() for g in funs], values
+
+    kinds, built = derivatives()
+    monkeypatch.setattr(model, "STEP_DERIVATIVES", "ad")
+    ad_kinds, ad = derivatives()
+    assert kinds == ["MXFunction", "MXFunction", "SXFunction"], kinds  # built, built, AD's
+    assert ad_kinds == ["SXFunction"] * 3
+    half = len(ad) // 2
+    for a, b in zip(built[:half], ad[:half], strict=True):
+        np.testing.assert_array_equal(a, b)
+    for a, b in zip(built[half:], ad[half:], strict=True):
+        assert np.abs(a - b).max() <= 1e-12 * max(np.abs(b).max(), 1.0)
+        assert np.abs(b).max() > 0
+    with pytest.raises(ValueError, match="STEP_DERIVATIVES"):
+        monkeypatch.setattr(model, "STEP_DERIVATIVES", "bad")
+        model.rk4_step(model.dynamics(), 1e-3)

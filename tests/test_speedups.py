@@ -1,8 +1,10 @@
-"""The speed-ups move no benchmark verdict: compiled rollouts and dual warm starts.
+"""The speed-ups move no benchmark verdict: compiled rollouts, dual warm starts and the step's
+built derivatives.
 
 Run on the benchmark runs only (never on hot-started validation runs): every one of the 72 pairs
 with the reference settings (IPOPT's own dual initialization, the rollout in CasADi's virtual
-machine) and with the study's (duals from the previous iteration, the compiled rollout).
+machine, the solvers with CasADi's own AD of the step) and with the study's (duals from the
+previous iteration, the compiled rollout, the step's built derivatives; model.STEP_DERIVATIVES).
 """
 
 import copy
@@ -10,6 +12,7 @@ import copy
 import numpy as np
 import pytest
 
+import hotstart.model as model
 from hotstart.ilc import ILCSettings
 from hotstart.ocp import ControlStep, CorrectionStep, compile_solver
 from hotstart.plant import compile_rollout
@@ -29,9 +32,13 @@ def libraries(tmp_path_factory, config):
     root = tmp_path_factory.mktemp("solvers")
     n, dt = int(config["N"]), float(config["dt"])
     libs = {}
-    for step in (ControlStep, CorrectionStep):
-        libs[step.name] = str(root / f"{step.name}.so")
-        compile_solver(step, libs[step.name], n, dt, int(config["ilc"]["model_substeps"]))
+    for derivatives in ("built", "ad"):
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(model, "STEP_DERIVATIVES", derivatives)
+            for step in (ControlStep, CorrectionStep):
+                libs[step.name, derivatives] = str(root / f"{step.name}_{derivatives}.so")
+                compile_solver(step, libs[step.name, derivatives], n, dt,
+                               int(config["ilc"]["model_substeps"]))
     tps = int(config["simulation"]["ticks_per_sample"])
     for s in system_ids(config):
         structure = plant_structure(pair_config(config, s, 1))
@@ -47,10 +54,10 @@ def test_speedups_move_no_benchmark_verdict(config, libraries):
     reference["ilc"]["warm_start"] = "primal"
     assert config["ilc"]["warm_start"] == "primal_dual"
     settings = ILCSettings.from_config(config["ilc"])
-    fast = make_steps(pair_config(config, 1, 1), libraries["control_step"],
-                      libraries["correction_step"])
-    slow = make_steps(pair_config(reference, 1, 1), libraries["control_step"],
-                      libraries["correction_step"])
+    fast = make_steps(pair_config(config, 1, 1), libraries["control_step", "built"],
+                      libraries["correction_step", "built"])
+    slow = make_steps(pair_config(reference, 1, 1), libraries["control_step", "ad"],
+                      libraries["correction_step", "ad"])
     changed, worst = [], {"p": 0.0, "nu": 0.0, "J": 0.0}
     for s in system_ids(config):
         for t in task_numbers(config):

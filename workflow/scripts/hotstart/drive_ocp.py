@@ -73,7 +73,8 @@ def segments(delay_ticks: int, ticks_per_sample: int) -> int:
     return 1 if delay_ticks % ticks_per_sample == 0 else ticks_per_sample
 
 
-# As model.STEP_OPTIONS: the drive step is differentiable in x and u only, not in mp and T_lag.
+# As model.xu_step: the drive step is differentiable in x and u only, not in mp and T_lag. It
+# keeps CasADi's own AD (no built derivatives).
 DRIVE_STEP_OPTIONS = {"is_diff_in": [True, True, False, False]}
 
 

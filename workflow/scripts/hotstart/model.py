@@ -158,17 +158,91 @@ def energy() -> ca.Function:
     return ca.Function("energy", [x, mp], [kinetic + potential])
 
 
-# Options of the step F: the OCPs take the model parameters as data, so F is differentiable in x
-# and u only. CasADi then generates no derivative code for mp: the NLPs' Jacobians and Hessians are
-# the same to the bit, and compile in half the time (tests/test_ocp.py). The price: CasADi's
-# sensitivities to those parameters (nlpsol's lam_p) would read zero; the study never uses them.
-STEP_OPTIONS = {"is_diff_in": [True, True, False]}
+# Derivatives of the step F. The OCPs take the model parameters as data, so F is differentiable
+# in x and u only (``is_diff_in``): CasADi generates no derivative code for mp. The price:
+# CasADi's sensitivities to those parameters (nlpsol's lam_p) would read zero; the study never
+# uses them.
+#
+# With "built" (the study's), F also carries derivatives for more directions than it has
+# differentiable inputs (3), in its ``cache`` option, where CasADi looks derivative functions up
+# by name before it differentiates. The constraint Jacobian asks for 5 forward directions, and
+# the correction step's Lagrangian Hessian for 5 forward-over-adjoint directions, of which 2
+# carry zero seeds through each step. The built ``fwd{k}_F`` and (in the cache of ``adj1_F``)
+# ``fwd{k}_adj1_F`` take F's Jacobian J and Hessian H in (x, u) from CasADi's own 3-direction
+# sweeps with unit seeds and combine their columns: J [dx; du] and H [dx; du] + J' d(adj). The
+# NLPs get AD's values to the bit, with less work (tests/test_ocp.py; per-call times in
+# benchmarks/compare_solvers.py). "ad" (CasADi's AD only) and "full" (also differentiable in
+# the data) are references for tests.
+STEP_DERIVATIVES = "built"
+STEP_DIRECTIONS = 8  # built directions up to this many; more fall back to AD
+
+
+def xu_step(name: str, x: ca.SX, u: ca.SX, data: list[ca.SX], data_names: list[str],
+            x_next: ca.SX) -> ca.Function:
+    """Step ``name``(x, u, *data) -> x_next, differentiable in x and u (see STEP_DERIVATIVES)."""
+    inputs, names = [x, u, *data], ["x", "u", *data_names]
+    if STEP_DERIVATIVES not in ("built", "ad", "full"):
+        raise ValueError(f"STEP_DERIVATIVES must be built, ad or full, not {STEP_DERIVATIVES!r}")
+    options = {} if STEP_DERIVATIVES == "full" else {
+        "is_diff_in": [True, True] + [False] * len(data)}
+    plain = ca.Function(name, inputs, [x_next], names, ["x_next"], options)
+    if STEP_DERIVATIVES != "built":
+        return plain
+    nx, nu = x.numel(), u.numel()
+    n_xu = nx + nu
+    forward, adjoint = plain.forward(n_xu), plain.reverse(1)
+    over_adjoint = adjoint.forward(n_xu)
+    # J = d x_next / d(x, u) and H = d(J' adj) / d(x, u), column by column: CasADi's own forward
+    # and forward-over-adjoint sweeps with symbolic seeds (cse merges the nominal values they
+    # share). The built derivatives (MX) feed them unit seeds at run time, so the columns are
+    # AD's to the bit; unit seeds folded into SX as constants round differently.
+    adj = ca.SX.sym("adj_x_next", x_next.sparsity())
+    seed_x, seed_u = ca.SX.sym("seed_x", nx, n_xu), ca.SX.sym("seed_u", nu, n_xu)
+    no_data = [ca.DM(ca.Sparsity(v.numel(), n_xu)) for v in data]
+    jac = forward(x, u, *data, x_next, seed_x, seed_u, *no_data)
+    grad = adjoint(x, u, *data, x_next, adj)
+    hess = over_adjoint(x, u, *data, x_next, adj, *grad, seed_x, seed_u, *no_data,
+                        ca.DM.zeros(x_next.numel(), n_xu), ca.DM.zeros(x_next.numel(), n_xu))
+    jacobian = ca.Function(f"jac_columns_{name}", [x, u, *data, seed_x, seed_u], [jac])
+    both = ca.Function(f"columns_{name}", [x, u, *data, adj, seed_x, seed_u],
+                       [jac, ca.vertcat(hess[0], hess[1])], {"cse": True})
+    unit_x, unit_u = ca.DM.eye(n_xu)[:nx, :], ca.DM.eye(n_xu)[nx:, :]
+    n_in = len(inputs)
+
+    def like(ref: ca.Function) -> list[ca.MX]:
+        return [ca.MX.sym(ref.name_in(j), ref.sparsity_in(j)) for j in range(ref.n_in())]
+
+    over_adj = {f"fwd{k}_adj1_{name}": over_adjoint if k == n_xu else adjoint.forward(k)
+                for k in range(1, n_xu + 1)}
+    cache = {}
+    for k in range(n_xu + 1, STEP_DIRECTIONS + 1):
+        # fwd{k}: J [dx; du]
+        ref = plain.forward(k)
+        arg = like(ref)
+        j_cols = jacobian(*arg[:n_in], unit_x, unit_u)
+        seeds = ca.vertcat(arg[n_in + 1], arg[n_in + 2])
+        cache[ref.name()] = ca.Function(ref.name(), arg, [ca.mtimes(j_cols, seeds)],
+                                        ref.name_in(), ref.name_out())
+        # fwd{k} of adj1: H [dx; du] + J' d(adj)
+        ref = adjoint.forward(k)
+        arg = like(ref)
+        j_cols, h_cols = both(*arg[:n_in], arg[n_in + 1], unit_x, unit_u)
+        seeds = ca.vertcat(arg[n_in + 5], arg[n_in + 6])
+        d = ca.mtimes(h_cols, seeds) + ca.mtimes(j_cols.T, arg[-1])
+        none = [ca.MX(ref.sparsity_out(j)) for j in range(2, ref.n_out())]
+        over_adj[ref.name()] = ca.Function(ref.name(), arg, [d[:nx, :], d[nx:, :], *none],
+                                           ref.name_in(), ref.name_out())
+    out = ca.SX.sym("out_x_next", adjoint.sparsity_in(n_in))
+    cache[adjoint.name()] = ca.Function(adjoint.name(), [*inputs, out, adj], list(grad),
+                                        adjoint.name_in(), adjoint.name_out(), {"cache": over_adj})
+    return ca.Function(name, inputs, [x_next], names, ["x_next"], {**options, "cache": cache})
 
 
 def rk4_step(f: ca.Function, dt: float, substeps: int = 1) -> ca.Function:
     """Discrete step F(x, u, mp) over dt with ``substeps`` RK4 steps, u held constant.
 
     F is differentiable in x and u only: derivatives with respect to mp are zero.
+    Its derivatives: see ``STEP_DERIVATIVES``.
     """
     x = ca.SX.sym("x", f.size1_in(0))
     u = ca.SX.sym("u", f.size1_in(1))
@@ -181,7 +255,7 @@ def rk4_step(f: ca.Function, dt: float, substeps: int = 1) -> ca.Function:
         k3 = f(xk + h / 2 * k2, u, mp)
         k4 = f(xk + h * k3, u, mp)
         xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("F", [x, u, mp], [xk], ["x", "u", "mp"], ["x_next"], STEP_OPTIONS)
+    return xu_step("F", x, u, [mp], ["mp"], xk)
 
 
 def simulate(
