@@ -210,6 +210,7 @@ def xu_step(name: str, x: ca.SX, u: ca.SX, data: list[ca.SX], data_names: list[s
     n_in = len(inputs)
 
     def like(ref: ca.Function) -> list[ca.MX]:
+        """Symbols for the inputs of CasADi's own derivative ``ref``, with its sparsity."""
         return [ca.MX.sym(ref.name_in(j), ref.sparsity_in(j)) for j in range(ref.n_in())]
 
     over_adj = {f"fwd{k}_adj1_{name}": over_adjoint if k == n_xu else adjoint.forward(k)
@@ -220,15 +221,15 @@ def xu_step(name: str, x: ca.SX, u: ca.SX, data: list[ca.SX], data_names: list[s
         ref = plain.forward(k)
         arg = like(ref)
         j_cols = jacobian(*arg[:n_in], unit_x, unit_u)
-        seeds = ca.vertcat(arg[n_in + 1], arg[n_in + 2])
+        seeds = ca.vertcat(arg[ref.index_in("fwd_x")], arg[ref.index_in("fwd_u")])
         cache[ref.name()] = ca.Function(ref.name(), arg, [ca.mtimes(j_cols, seeds)],
                                         ref.name_in(), ref.name_out())
         # fwd{k} of adj1: H [dx; du] + J' d(adj)
         ref = adjoint.forward(k)
         arg = like(ref)
-        j_cols, h_cols = both(*arg[:n_in], arg[n_in + 1], unit_x, unit_u)
-        seeds = ca.vertcat(arg[n_in + 5], arg[n_in + 6])
-        d = ca.mtimes(h_cols, seeds) + ca.mtimes(j_cols.T, arg[-1])
+        j_cols, h_cols = both(*arg[:n_in], arg[ref.index_in("adj_x_next")], unit_x, unit_u)
+        seeds = ca.vertcat(arg[ref.index_in("fwd_x")], arg[ref.index_in("fwd_u")])
+        d = ca.mtimes(h_cols, seeds) + ca.mtimes(j_cols.T, arg[ref.index_in("fwd_adj_x_next")])
         none = [ca.MX(ref.sparsity_out(j)) for j in range(2, ref.n_out())]
         over_adj[ref.name()] = ca.Function(ref.name(), arg, [d[:nx, :], d[nx:, :], *none],
                                            ref.name_in(), ref.name_out())
