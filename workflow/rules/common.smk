@@ -59,13 +59,13 @@ def solver(step, substeps):
 
 
 # Relative size of each step's NLP at equal RK4 substeps (its compile time grows with it).
-STEP_SIZE = {"control_step": 0, "correction_step": 1, "drive_control_step": 2}
+STEP_SIZE = {"correction_step": 0, "control_step": 1, "drive_control_step": 2}
 
 
 def compile_priority(wildcards):
     """Longest compile first, so that the two cores finish the build stage together: gcc time
-    grows with the RK4 substeps and the step's NLP (control_step_rk1 2.2 s, correction_step_rk1
-    3.1 s, control_step_rk2 5.1 s measured)."""
+    grows with the RK4 substeps and the step's NLP (correction_step_rk1 2.7-3.3 s,
+    control_step_rk1 3.5-3.7 s, control_step_rk2 6.1-9.0 s: benchmarks/speed.py, three runs)."""
     return 10 * int(wildcards.substeps) + STEP_SIZE[wildcards.step]
 
 

@@ -213,8 +213,7 @@ def xu_step(name: str, x: ca.SX, u: ca.SX, data: list[ca.SX], data_names: list[s
         """Symbols for the inputs of CasADi's own derivative ``ref``, with its sparsity."""
         return [ca.MX.sym(ref.name_in(j), ref.sparsity_in(j)) for j in range(ref.n_in())]
 
-    over_adj = {f"fwd{k}_adj1_{name}": over_adjoint if k == n_xu else adjoint.forward(k)
-                for k in range(1, n_xu + 1)}
+    over_adj = {g.name(): g for g in map(adjoint.forward, range(1, n_xu + 1))}
     cache = {}
     for k in range(n_xu + 1, STEP_DIRECTIONS + 1):
         # fwd{k}: J [dx; du]
