@@ -52,16 +52,52 @@ def logged_run_seconds(root: Path, rule: str) -> list[float]:
 
 
 def verdict(value: float, target: float, unit: str) -> str:
+    """A figure beside its target, with hit or miss."""
     hit = "hit" if value <= target else "miss"
     return f"{value:8.2f} {unit:<3} target <= {target:g} {unit}: {hit}"
 
 
+def rule_table(jobs: pd.DataFrame) -> pd.DataFrame:
+    """Per rule: jobs, summed, median and longest seconds, peak memory (MB)."""
+    return jobs.groupby("rule").agg(jobs=("s", "size"), total_s=("s", "sum"),
+                                    median_s=("s", "median"), max_s=("s", "max"),
+                                    max_rss_mb=("max_rss", "max"))
+
+
+def figures(root: Path) -> dict[str, tuple[float, float | None, str]]:
+    """The speed issue's figures of a run: name -> (value, target or None, unit), medians."""
+    table = rule_table(job_table(root))
+    out: dict[str, tuple[float, float | None, str]] = {}
+    for rule in ILC_RULES:
+        if rule not in table.index:
+            continue
+        job = float(table.loc[rule, "median_s"])
+        out[f"{rule} job (median)"] = (job, 0.5, "s")
+        run = logged_run_seconds(root, rule)
+        if run:
+            out[f"{rule} ILC run (median)"] = (float(np.median(run)), 0.3, "s")
+            out[f"{rule} start-up (job - run)"] = (job - float(np.median(run)), None, "s")
+    shards = sorted((root / "simulated").glob("**/shard*.npz"))
+    if shards and "simulate" in table.index:
+        samples = sum(len(np.load(p)["index"]) for p in shards)
+        out[f"simulate, per 1000 samples ({samples})"] = (
+            1000 * float(table.loc["simulate", "total_s"]) / samples, 30, "s")
+    light = table[~table.index.isin(NETWORK_RULES)]
+    if len(light):
+        out["peak memory, every job but the network's"] = (float(light["max_rss_mb"].max()),
+                                                             1024, "MB")
+    return out
+
+
+def show(name: str, value: float, target: float | None, unit: str) -> str:
+    """One line of a figure, with its verdict when it has a target."""
+    tail = verdict(value, target, unit) if target is not None else f"{value:8.2f} {unit}"
+    return name.ljust(34) + tail
+
+
 def main() -> None:
     root = Path(sys.argv[1] if len(sys.argv) > 1 else "results")
-    jobs = job_table(root)
-    table = jobs.groupby("rule").agg(jobs=("s", "size"), total_s=("s", "sum"),
-                                     median_s=("s", "median"), max_s=("s", "max"),
-                                     max_rss_mb=("max_rss", "max"))
+    table = rule_table(job_table(root))
     print(table.sort_values("total_s", ascending=False).round(2).to_string())
     print(f"\nall jobs: {table['total_s'].sum():.0f} s of job time\n")
     extra = job_table(root, evidence=True)
@@ -72,25 +108,12 @@ def main() -> None:
         print(ev.sort_values("total_s", ascending=False).round(2).to_string())
         print(f"evidence studies: {ev['total_s'].sum():.0f} s of job time (the evidence's "
               "shared jobs, e.g. the oracle, segments and simulated sets, are counted above)\n")
-    for rule in ILC_RULES:
-        if rule not in table.index:
-            continue
-        job = table.loc[rule, "median_s"]
-        run = logged_run_seconds(root, rule)
-        print(f"{rule} job (median)".ljust(34) + verdict(job, 0.5, "s"))
-        if run:
-            print(f"{rule} ILC run (median)".ljust(34) + verdict(float(np.median(run)), 0.3, "s"))
-            print(f"{rule} start-up (job - run)".ljust(34)
-                  + f"{job - float(np.median(run)):8.2f} s")
-    shards = sorted((root / "simulated").glob("**/shard*.npz"))
-    if shards and "simulate" in table.index:
-        samples = sum(len(np.load(p)["index"]) for p in shards)
-        per_1000 = 1000 * table.loc["simulate", "total_s"] / samples
-        print(f"simulate, per 1000 samples ({samples})".ljust(34) + verdict(per_1000, 30, "s"))
-    heavy = table[(table["max_rss_mb"] > 1024) & ~table.index.isin(NETWORK_RULES)]
-    print("peak memory, every job but the network's".ljust(34)
-          + verdict(float(table.loc[~table.index.isin(NETWORK_RULES), "max_rss_mb"].max()),
-                    1024, "MB") + (f" ({', '.join(heavy.index)})" if len(heavy) else ""))
+    for name, (value, target, unit) in figures(root).items():
+        line = show(name, value, target, unit)
+        if name.startswith("peak memory"):
+            heavy = table[(table["max_rss_mb"] > 1024) & ~table.index.isin(NETWORK_RULES)]
+            line += f" ({', '.join(heavy.index)})" if len(heavy) else ""
+        print(line)
 
 
 if __name__ == "__main__":
