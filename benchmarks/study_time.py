@@ -33,9 +33,12 @@ STUDY_TARGET_S = 120.0
 def fresh_copy(dest: Path, rev: str | None = None) -> None:
     """This checkout's tracked files, with their times, in ``dest``; or revision ``rev``'s."""
     if rev is not None:
-        tar = subprocess.run(["git", "archive", "--format=tar", rev], cwd=ROOT, check=True,
-                             capture_output=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(dest)], input=tar, check=True)
+        archive = subprocess.run(["git", "archive", "--format=tar", rev], cwd=ROOT,
+                                 capture_output=True)
+        if archive.returncode != 0:
+            sys.exit(f"--against {rev}: not a revision of {ROOT} "
+                     f"({archive.stderr.decode().strip()})")
+        subprocess.run(["tar", "-x", "-C", str(dest)], input=archive.stdout, check=True)
         return
     names = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, check=True,
                            capture_output=True).stdout.decode().split("\0")
@@ -84,6 +87,8 @@ def main() -> None:
                     help="every target of all (copy baseline and oracle included)")
     ap.add_argument("--against", metavar="REV", help="git revision to alternate with")
     args = ap.parse_args()
+    if args.repeats < 1 or args.cores < 1:
+        ap.error("--repeats and --cores must be at least 1")
     builds = {"this checkout": None} if args.against is None else {
         f"revision {args.against}": args.against, "this checkout": None}
     walls: dict[str, list[float]] = {label: [] for label in builds}
