@@ -64,9 +64,12 @@ def rule_table(jobs: pd.DataFrame) -> pd.DataFrame:
                                     max_rss_mb=("max_rss", "max"))
 
 
-def figures(root: Path) -> dict[str, tuple[float, float | None, str]]:
-    """The speed issue's figures of a run: name -> (value, target or None, unit), medians."""
-    table = rule_table(job_table(root))
+def figures(root: Path, table: pd.DataFrame | None = None
+            ) -> dict[str, tuple[float, float | None, str]]:
+    """The speed issue's figures of a run: name -> (value, target or None, unit), medians.
+
+    ``table``: the run's ``rule_table``, if already read."""
+    table = rule_table(job_table(root)) if table is None else table
     out: dict[str, tuple[float, float | None, str]] = {}
     for rule in ILC_RULES:
         if rule not in table.index:
@@ -108,7 +111,7 @@ def main() -> None:
         print(ev.sort_values("total_s", ascending=False).round(2).to_string())
         print(f"evidence studies: {ev['total_s'].sum():.0f} s of job time (the evidence's "
               "shared jobs, e.g. the oracle, segments and simulated sets, are counted above)\n")
-    for name, (value, target, unit) in figures(root).items():
+    for name, (value, target, unit) in figures(root, table).items():
         line = show(name, value, target, unit)
         if name.startswith("peak memory"):
             heavy = table[(table["max_rss_mb"] > 1024) & ~table.index.isin(NETWORK_RULES)]

@@ -196,6 +196,6 @@ def test_built_step_derivatives_are_the_ones_casadi_uses(monkeypatch):
     for a, b in zip(built[half:], ad[half:], strict=True):
         assert np.abs(a - b).max() <= 1e-12 * max(np.abs(b).max(), 1.0)
         assert np.abs(b).max() > 0
+    monkeypatch.setattr(model, "STEP_DERIVATIVES", "bad")
     with pytest.raises(ValueError, match="STEP_DERIVATIVES"):
-        monkeypatch.setattr(model, "STEP_DERIVATIVES", "bad")
         model.rk4_step(model.dynamics(), 1e-3)
