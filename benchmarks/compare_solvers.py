@@ -27,11 +27,12 @@ import casadi as ca  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from hotstart.burner import default_parameters  # noqa: E402
-from hotstart.model import ModelParams  # noqa: E402
-from hotstart.ocp import ControlStep  # noqa: E402
-from hotstart.simulator import simulate_samples  # noqa: E402
-from hotstart.study import (  # noqa: E402
+from hotstart.control.model import ModelParams  # noqa: E402
+from hotstart.control.ocp import ControlStep  # noqa: E402
+from hotstart.control.tasks import Task  # noqa: E402
+from hotstart.learning.burner import default_parameters  # noqa: E402
+from hotstart.learning.simulator import simulate_samples  # noqa: E402
+from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
     make_plant,
     make_steps,
@@ -39,7 +40,6 @@ from hotstart.study import (  # noqa: E402
     plant_structure,
     run_pair,
 )
-from hotstart.tasks import Task  # noqa: E402
 
 LIBRARIES = ("control_step_rk1", "correction_step_rk1", "control_step_rk2")
 

@@ -37,14 +37,14 @@ sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from hotstart.drive_ocp import DriveControlStep  # noqa: E402
-from hotstart.ilc import ILCSettings, constraint_violation, run_ilc  # noqa: E402
-from hotstart.model import ModelParams  # noqa: E402
-from hotstart.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
-from hotstart.plant import Plant, PlantParams  # noqa: E402
-from hotstart.simulator import draw_machine, draw_task, virtual_plant  # noqa: E402
-from hotstart.study import converged_at  # noqa: E402
-from hotstart.tasks import Task  # noqa: E402
+from hotstart.control.drive_ocp import DriveControlStep  # noqa: E402
+from hotstart.control.ilc import ILCSettings, constraint_violation, run_ilc  # noqa: E402
+from hotstart.control.model import ModelParams  # noqa: E402
+from hotstart.control.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
+from hotstart.control.plant import Plant, PlantParams  # noqa: E402
+from hotstart.control.tasks import Task  # noqa: E402
+from hotstart.learning.simulator import draw_machine, draw_task, virtual_plant  # noqa: E402
+from hotstart.study.pairs import converged_at  # noqa: E402
 
 
 def build_solvers(config: dict, folder: str | None) -> tuple[dict, list[str]]:

@@ -19,9 +19,9 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
-from hotstart.forest import forest_inputs, train_direct  # noqa: E402
-from hotstart.split import split_pairs  # noqa: E402
-from hotstart.training import converged_targets  # noqa: E402
+from hotstart.learning.forest import forest_inputs, train_direct  # noqa: E402
+from hotstart.learning.training import converged_targets  # noqa: E402
+from hotstart.study.split import split_pairs  # noqa: E402
 
 
 def main() -> None:

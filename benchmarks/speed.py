@@ -27,12 +27,13 @@ sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from hotstart.burner import default_parameters  # noqa: E402
-from hotstart.model import ModelParams  # noqa: E402
-from hotstart.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
-from hotstart.plant import compile_rollout  # noqa: E402
-from hotstart.simulator import rollout_structures, simulate_samples  # noqa: E402
-from hotstart.study import (  # noqa: E402
+from hotstart.control.model import ModelParams  # noqa: E402
+from hotstart.control.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
+from hotstart.control.plant import compile_rollout  # noqa: E402
+from hotstart.control.tasks import Task  # noqa: E402
+from hotstart.learning.burner import default_parameters  # noqa: E402
+from hotstart.learning.simulator import rollout_structures, simulate_samples  # noqa: E402
+from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
     make_plant,
     make_steps,
@@ -40,7 +41,6 @@ from hotstart.study import (  # noqa: E402
     plant_structure,
     run_pair,
 )
-from hotstart.tasks import Task  # noqa: E402
 
 TARGETS_MS = {
     "control step": 14.0,
@@ -149,7 +149,7 @@ def main() -> None:
         rows += simulated_sample(config, tmp, libs["control_step"], args.runs)
         startup = (
             "import sys; sys.path.insert(0, 'workflow/scripts');"
-            "from hotstart.study import make_plant, make_steps, pair_config; import yaml;"
+            "from hotstart.study.pairs import make_plant, make_steps, pair_config; import yaml;"
             "c = yaml.safe_load(open('config/config.yaml')); pc = pair_config(c, 1, 1);"
             f"make_steps(pc, '{libs['control_step']}', '{libs['correction_step']}');"
             f"make_plant(pc, '{rollout}')"

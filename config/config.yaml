@@ -1,7 +1,8 @@
 # The paper's study (Willems et al., CCTA 2022) in simulation: 3 machines x 24 tasks.
 # Validated against workflow/schemas/config.schema.yaml before any job runs.
 # Units are SI (m, kg, s, rad, N, N m). Every value below is an assumption of this study,
-# documented in the README ("Assumptions"); none is tuned toward the paper's results.
+# documented in docs/method.md ("The simulated machines"); none is tuned toward the paper's
+# results.
 
 seed: 2022            # root of every random choice (per-pair noise streams, later the split)
 N: 150                # samples per task (paper Sec. III-D)
@@ -155,7 +156,7 @@ forest:
   restarts: 10
   seed: 2022
   theta_ref_inputs: converged  # forest 2 learns from the converged p (or forest 1's out-of-bag p:
-                              # oob); chosen by leave-one-out on the training pairs, see README
+                              # oob); chosen by leave-one-out on the training pairs, docs/method.md
 
 # Burner-run approach (Sec. IV-C). The burner run's default parameters are the benchmark
 # initialization of the example task.

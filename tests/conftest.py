@@ -15,7 +15,7 @@ from snakemake.utils import update_config
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
-from hotstart.study import make_steps, pair_config  # noqa: E402
+from hotstart.study.pairs import make_steps, pair_config  # noqa: E402
 
 
 def load_config(*overrides: str) -> dict:

@@ -1,15 +1,15 @@
 """Every rule reruns when library code it runs changes: its ``code`` params cover the library
-modules its script imports, and everything those import (hotstart.runtime.module_closure)."""
+modules its script imports, and everything those import (hotstart.base.closure)."""
 
-import ast
 import re
 
 import pytest
 
 from conftest import ROOT
-from hotstart.runtime import module_closure
+from hotstart.base.closure import file_imports, imports, module_closure
 
 LIBRARY = ROOT / "workflow" / "scripts" / "hotstart"
+SCRIPTS = ROOT / "workflow" / "scripts"
 RULES = sorted((ROOT / "workflow" / "rules").glob("*.smk"))
 
 
@@ -26,20 +26,12 @@ def rule_blocks():
             if listed is None:
                 yield name, script[1], None
                 continue
-            yield name, script[1], tuple(re.findall(r'"(\w+)"', listed[1]))
+            yield name, script[1], tuple(re.findall(r'"([\w.]+)"', listed[1]))
 
 
 def script_imports(script: str) -> set[str]:
-    """Library modules a rule script imports (anywhere in the file)."""
-    tree = ast.parse((ROOT / "workflow" / "scripts" / f"{script}.py").read_text())
-    out = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and node.module:
-            if node.module.startswith("hotstart."):
-                out.add(node.module.split(".")[1])
-            elif node.module == "hotstart":
-                out.update(a.name for a in node.names)
-    return out
+    """Library modules a rule script imports (anywhere in the file, lazy imports included)."""
+    return file_imports(SCRIPTS / f"{script}.py", LIBRARY)
 
 
 BLOCKS = list(rule_blocks())
@@ -59,10 +51,74 @@ def test_code_params_cover_the_scripts_imports(rule, script, listed):
     assert not missing, f"rule {rule}: {script}.py imports {sorted(missing)}, not in its code"
 
 
+def test_the_scripts_imports_are_found():
+    assert {"study.pairs", "study.runfile", "base.runtime"} <= script_imports("hotstart_ilc")
+    assert {"study.predict", "learning.network", "learning.burner_data"} <= script_imports(
+        "predict")  # lazily, in the burner branch
+    assert "study.figures" in script_imports("figure")  # from hotstart.study import figures
+
+
 def test_closure_follows_top_level_imports_only():
-    closure = module_closure(LIBRARY, ("study",))
-    assert {"study", "ilc", "ocp", "plant", "model", "codegen", "runfile", "runtime",
-            "tasks"} <= set(closure)
-    assert "forest" not in closure and "table1" not in closure
+    closure = module_closure(LIBRARY, ("study.pairs",))
+    assert {"study.pairs", "control.ilc", "control.ocp", "control.plant", "control.model",
+            "control.codegen", "study.runfile", "base.runtime", "control.tasks"} <= set(closure)
+    assert "learning.forest" not in closure and "study.table1" not in closure
     # predict imports its models lazily, method by method
-    assert "network" not in module_closure(LIBRARY, ("predict",))
+    assert "learning.network" not in module_closure(LIBRARY, ("study.predict",))
+
+
+def test_closure_holds_the_packages_python_runs_on_import():
+    closure = set(module_closure(LIBRARY, ("control.model",)))
+    assert closure == {"__init__", "control", "control.model"}
+
+
+def test_closure_reaches_control_through_a_parent_import(tmp_path):
+    """A study module's closure reaches a control module through ``..``, through an absolute
+    ``hotstart.`` import and through ``from .. import``, and follows them further."""
+    lib = tmp_path / "hotstart"
+    files = {
+        "__init__.py": "",
+        "control/__init__.py": "",
+        "control/model.py": "from .tasks import Task\n",
+        "control/tasks.py": "Task = 1\n",
+        "control/ocp.py": "X = 1\n",
+        "control/plant.py": "Y = 1\n",
+        "learning/__init__.py": "",
+        "learning/forest.py": "Z = 1\n",
+        "study/__init__.py": "",
+        "study/pairs.py": ("from ..control.model import Task\n"
+                           "from hotstart.control.ocp import X\n"
+                           "from .. import learning\n"
+                           "from ..control import plant\n"
+                           "def f():\n"
+                           "    from ..learning.forest import Z\n"),
+    }
+    for name, text in files.items():
+        (lib / name).parent.mkdir(parents=True, exist_ok=True)
+        (lib / name).write_text(text)
+    closure = module_closure(lib, ("study.pairs",))
+    assert closure == ["__init__", "control", "control.model", "control.ocp", "control.plant",
+                       "control.tasks", "learning", "study", "study.pairs"]
+    assert "learning.forest" in imports(lib, "study.pairs", lazy=True)
+    (lib / "study" / "bad.py").write_text("from ...outside import x\n")
+    with pytest.raises(ValueError, match="above the library"):
+        module_closure(lib, ("study.bad",))
+    with pytest.raises(ValueError, match="no library module 'study.missing'"):
+        module_closure(lib, ("study.missing",))
+
+
+def predict_code_lists() -> list[tuple[str, ...]]:
+    """The module lists of ``predict_code`` in common.smk, one per branch of methods."""
+    text = (ROOT / "workflow" / "rules" / "common.smk").read_text()
+    body = text.split("def predict_code", 1)[1].split("\ndef ", 1)[0]
+    return [tuple(re.findall(r'"([\w.]+)"', m)) for m in re.findall(r"library\(([^)]*)\)", body)]
+
+
+def test_predict_code_covers_every_branch_of_the_script():
+    lists = predict_code_lists()
+    assert len(lists) == 4  # direct, burner, segment, the others
+    covered = set().union(*(module_closure(LIBRARY, modules) for modules in lists))
+    assert script_imports("predict") <= covered
+    direct, burner = (set(module_closure(LIBRARY, m)) for m in lists[:2])
+    assert "learning.forest" in direct and "learning.network" not in direct
+    assert "learning.network" in burner and "learning.forest" not in burner

@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from conftest import ROOT
-from hotstart.config import ConfigError, validate
+from hotstart.study.config import ConfigError, validate
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 

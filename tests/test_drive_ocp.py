@@ -7,13 +7,13 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hotstart.drive_ocp import DriveControlStep, drive_inputs, simulate
-from hotstart.ilc import constraint_violation
-from hotstart.model import ModelParams, x_slider_np
-from hotstart.ocp import ControlStep
-from hotstart.plant import Plant, PlantParams
-from hotstart.simulator import draw_machine, draw_task, virtual_plant
-from hotstart.tasks import Task
+from hotstart.control.drive_ocp import DriveControlStep, drive_inputs, simulate
+from hotstart.control.ilc import constraint_violation
+from hotstart.control.model import ModelParams, x_slider_np
+from hotstart.control.ocp import ControlStep
+from hotstart.control.plant import Plant, PlantParams
+from hotstart.control.tasks import Task
+from hotstart.learning.simulator import draw_machine, draw_task, virtual_plant
 
 N, DT, TPS = 150, 1e-3, 2
 

@@ -5,8 +5,9 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from hotstart.evidence import copy_donor, segment_start, summarize, t_interval
-from hotstart.table1 import table1
+from hotstart.study.baselines import copy_donor, segment_start
+from hotstart.study.evidence import summarize, t_interval
+from hotstart.study.table1 import table1
 
 TASKS = [{"x_min": 0.070, "k_left": 40, "k_right": 40},   # 1
          {"x_min": 0.070, "k_left": 48, "k_right": 48},   # 2

@@ -9,9 +9,9 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_workflow, load_config, snakemake
-from hotstart.config import ConfigError, validate
-from hotstart.fleet import PARTS, draw_fleet, fleet_document
-from hotstart.table1 import markdown, table1
+from hotstart.study.config import ConfigError, validate
+from hotstart.study.fleet import PARTS, draw_fleet, fleet_document
+from hotstart.study.table1 import markdown, table1
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -158,7 +158,7 @@ def test_a_generated_fleet_runs_end_to_end(fleet_study):
 
 
 def test_evidence_summary_of_a_big_fleet_shows_the_summary_columns():
-    from hotstart.evidence import summary_markdown
+    from hotstart.study.evidence import summary_markdown
 
     systems = [*(str(s) for s in range(1, 9)), "average", "pooled"]
     summary = pd.DataFrame([{"method": "direct", "fidelity": "", "metric": m, "system": s,

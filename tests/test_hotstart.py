@@ -9,13 +9,13 @@ import pytest
 import torch
 
 from conftest import ROOT, load_config
-from hotstart.forest import fit_forest, forest_inputs, train_direct
-from hotstart.model import ModelParams
-from hotstart.network import TrainedNetwork, TwoLeggedNet, train_network, weighted_loss
-from hotstart.plant import PlantParams
-from hotstart.simulator import PERTURBED, draw_machine, shard_indices
-from hotstart.split import split_pairs
-from hotstart.table1 import iterations, table1
+from hotstart.control.model import ModelParams
+from hotstart.control.plant import PlantParams
+from hotstart.learning.forest import fit_forest, forest_inputs, train_direct
+from hotstart.learning.network import TrainedNetwork, TwoLeggedNet, train_network, weighted_loss
+from hotstart.learning.simulator import PERTURBED, draw_machine, shard_indices
+from hotstart.study.split import split_pairs
+from hotstart.study.table1 import iterations, table1
 
 
 def test_split_draws_seven_tasks_of_systems_2_and_3(config):
@@ -171,7 +171,7 @@ def test_table1_formulas_on_hand_made_runs():
 
 def test_hotstart_jobs_import_neither_torch_nor_sklearn():
     code = ("import sys; sys.path.insert(0, 'workflow/scripts');"
-            "import hotstart.runfile, hotstart.study;"
+            "import hotstart.study.runfile, hotstart.study.pairs;"
             "bad = [m for m in ('torch', 'sklearn', 'joblib') if m in sys.modules];"
             "assert not bad, bad")
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
@@ -237,7 +237,7 @@ def test_smoke_config_keeps_the_papers_split_shape():
 
 
 def test_table1_measures_a_cut_short_run_against_its_benchmark():
-    from hotstart.table1 import motion
+    from hotstart.study.table1 import motion
 
     bench = _record(1, 1, 4, 2.0, budget=2)
     short = _record(1, 1, None, 1.0, budget=2)
@@ -258,10 +258,10 @@ def test_table1_paper_values_follow_the_system_ids():
 
 
 def test_simulator_fidelity_changes_the_burner_runs_not_the_labels(config):
-    from hotstart.burner import default_parameters
-    from hotstart.ocp import ControlStep
-    from hotstart.simulator import simulate_samples
-    from hotstart.tasks import Task
+    from hotstart.control.ocp import ControlStep
+    from hotstart.control.tasks import Task
+    from hotstart.learning.burner import default_parameters
+    from hotstart.learning.simulator import simulate_samples
 
     label = ControlStep(150, 1e-3, substeps=int(config["simulator"]["ocp_substeps"]))
     default = default_parameters(ControlStep(150, 1e-3), ModelParams.from_dict(config["model"]),

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from hotstart.dataset import build_dataset
-from hotstart.ilc import ILCSettings, constraint_violation, cost, iterations_to_converge
-from hotstart.runfile import dumps
-from hotstart.study import example_task_number, make_steps, pair_config, pair_record, run_pair
-from hotstart.tasks import Task
+from hotstart.control.ilc import ILCSettings, constraint_violation, cost, iterations_to_converge
+from hotstart.control.tasks import Task
+from hotstart.study.dataset import build_dataset
+from hotstart.study.pairs import example_task_number, make_steps, pair_config, pair_record, run_pair
+from hotstart.study.runfile import dumps
 
 RUN_SCHEMA = json.loads((ROOT / "workflow" / "schemas" / "run.schema.json").read_text())
 OK = np.zeros(4)
@@ -105,9 +105,9 @@ def test_failed_solve_is_recorded_and_counted(config):
 
 def test_burner_run_is_the_benchmark_first_iteration_of_the_reference_task(
         config, steps, example_benchmark):
-    from hotstart.burner import burner_run, default_parameters
-    from hotstart.model import ModelParams
-    from hotstart.study import make_plant
+    from hotstart.control.model import ModelParams
+    from hotstart.learning.burner import burner_run, default_parameters
+    from hotstart.study.pairs import make_plant
 
     pc, run = example_benchmark
     task = Task.from_dict(config["example_task"])

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from hotstart.model import CRANK_TERMS, ModelParams, energy, simulate, x_slider_np
+from hotstart.control.model import CRANK_TERMS, ModelParams, energy, simulate, x_slider_np
 
 
 def test_slider_position_at_dead_points():

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from hotstart.model import ModelParams, simulate, x_slider_np
-from hotstart.ocp import ControlStep
-from hotstart.study import make_steps, pair_config
-from hotstart.tasks import Task, tasks_from_config
+from hotstart.control.model import ModelParams, simulate, x_slider_np
+from hotstart.control.ocp import ControlStep
+from hotstart.control.tasks import Task, tasks_from_config
+from hotstart.study.pairs import make_steps, pair_config
 
 
 def _check_solution(sol, task, params):
@@ -87,9 +87,9 @@ def test_step_without_parameter_derivatives_gives_the_same_derivatives(step, mon
     Jacobian and Lagrangian Hessian, as IPOPT gets them, equal those of a fully differentiable F."""
     import casadi as ca
 
-    import hotstart.drive_ocp as drive_ocp
-    import hotstart.model as model
-    from hotstart.ocp import CorrectionStep
+    import hotstart.control.drive_ocp as drive_ocp
+    import hotstart.control.model as model
+    from hotstart.control.ocp import CorrectionStep
 
     n, dt = 25, 1e-3
     cls = {"control": ControlStep, "correction": CorrectionStep,
@@ -143,8 +143,8 @@ def _nlp_derivatives(step: type, n: int, substeps: int) -> tuple[np.ndarray, np.
 def test_built_step_derivatives_give_the_nlp_casadi_ads_derivatives(step, substeps, monkeypatch):
     """With F's built derivatives (model.STEP_DERIVATIVES "built") the NLP's constraint Jacobian
     and Lagrangian Hessian, as IPOPT gets them, equal those of CasADi's own AD to the bit."""
-    import hotstart.model as model
-    from hotstart.ocp import CorrectionStep
+    import hotstart.control.model as model
+    from hotstart.control.ocp import CorrectionStep
 
     cls = {"control": ControlStep, "correction": CorrectionStep}[step]
     built = _nlp_derivatives(cls, 30, substeps)
@@ -159,7 +159,7 @@ def test_built_step_derivatives_are_the_ones_casadi_uses(monkeypatch):
     """CasADi takes F's derivatives in more than 3 directions from its cache (see
     model.STEP_DERIVATIVES). For unit seeds, the NLPs' kind, they equal AD's to the bit; for
     random seeds, adjoint seeds' own directions included, to rounding."""
-    import hotstart.model as model
+    import hotstart.control.model as model
 
     mp = ModelParams(tau_c=0.02, f_c=0.5).vector()
 

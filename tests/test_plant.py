@@ -5,11 +5,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from hotstart.model import ModelParams, simulate
-from hotstart.ocp import ControlStep
-from hotstart.plant import Plant, PlantParams, Structure, compile_rollout
-from hotstart.study import make_plant, pair_config, plant_structure, system_config
-from hotstart.tasks import Task
+from hotstart.control.model import ModelParams, simulate
+from hotstart.control.ocp import ControlStep
+from hotstart.control.plant import Plant, PlantParams, Structure, compile_rollout
+from hotstart.control.tasks import Task
+from hotstart.study.pairs import make_plant, pair_config, plant_structure, system_config
 
 N = 150
 

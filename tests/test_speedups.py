@@ -12,11 +12,11 @@ import copy
 import numpy as np
 import pytest
 
-import hotstart.model as model
-from hotstart.ilc import ILCSettings
-from hotstart.ocp import ControlStep, CorrectionStep, compile_solver
-from hotstart.plant import compile_rollout
-from hotstart.study import (
+import hotstart.control.model as model
+from hotstart.control.ilc import ILCSettings
+from hotstart.control.ocp import ControlStep, CorrectionStep, compile_solver
+from hotstart.control.plant import compile_rollout
+from hotstart.study.pairs import (
     converged_at,
     make_plant,
     make_steps,
@@ -48,7 +48,7 @@ def libraries(tmp_path_factory, config):
 
 
 def test_speedups_move_no_benchmark_verdict(config, libraries):
-    from hotstart.study import run_pair
+    from hotstart.study.pairs import run_pair
 
     reference = copy.deepcopy(config)
     reference["ilc"]["warm_start"] = "primal"

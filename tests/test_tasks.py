@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hotstart.tasks import Task, interpolation_matrix, tasks_from_config, tau_from_p
+from hotstart.control.tasks import Task, interpolation_matrix, tasks_from_config, tau_from_p
 
 
 def test_parametrization_at_breakpoints():

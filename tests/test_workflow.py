@@ -116,7 +116,7 @@ def test_a_copied_study_plans_no_job(smoke, tmp_path):
 def test_restyling_a_figure_plans_figure_jobs_only(smoke, tmp_path):
     copy = tmp_path / "restyled"
     shutil.copytree(smoke, copy, symlinks=True)
-    figures = copy / "workflow" / "scripts" / "hotstart" / "figures.py"
+    figures = copy / "workflow" / "scripts" / "hotstart" / "study" / "figures.py"
     figures.write_text(figures.read_text() + "\n# a restyle\n")
     jobs = planned_jobs(copy)
     assert set(jobs) - {"all", "total"} == FIGURE_RULES, jobs
@@ -175,7 +175,8 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
 
 
 def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
-    """The HTML report shows Table I's values on the page, not only a file to download."""
+    """The HTML report opens on the study's description with Table I's values and every
+    result's caption on the page, and shows Table I itself, not only a file to download."""
     from selenium import webdriver
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
@@ -189,6 +190,8 @@ def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
     cell = table[(table.method == "direct") & (table.metric == "iterations_saved")
                  & (table.system == "1")].iloc[0]
     expected = f"{cell['value']:.0f}% ({cell['paper']:.0f}%)"
+    captions = {path.stem: " ".join(path.read_text().split()[:6])
+                for path in (ROOT / "workflow" / "report").glob("fig*.rst")}
     options = Options()
     for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
                 "--disable-background-networking", "--disable-component-update",
@@ -201,6 +204,9 @@ def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
         driver.set_page_load_timeout(60)
         driver.get(report.as_uri())
         wait = WebDriverWait(driver, 30)
+        wait.until(ec.presence_of_element_located(
+            (By.XPATH, "//td[text()='Direct: iterations saved']")))
+        opening = driver.find_element(By.TAG_NAME, "body").text
         wait.until(ec.element_to_be_clickable((By.XPATH, "//span[text()='Table I']"))).click()
         row = wait.until(ec.presence_of_element_located(
             (By.XPATH, "//td[text()='results/table1.html']/..")))
@@ -211,3 +217,9 @@ def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
     finally:
         driver.quit()
     assert "Direct: iterations saved" in text and expected in text, text
+    assert "Direct: iterations saved" in opening and expected in opening, opening[:2000]
+    for name in ("fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc",
+                 "fig7_network", "fig8_hotstart", "network_loss"):
+        assert f"{name}.png" in opening, name
+    for stem, words in captions.items():
+        assert words in " ".join(opening.split()), (stem, words)

@@ -17,7 +17,15 @@ rule benchmark_ilc:
         runtime=5,
     params:
         code=library(
-            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
+            "control.model",
+            "control.tasks",
+            "control.plant",
+            "control.ocp",
+            "control.ilc",
+            "study.pairs",
+            "study.runfile",
+            "base.runtime",
+            "control.codegen",
         ),
         pair=benchmark_pair,
     script:
@@ -46,6 +54,6 @@ rule benchmark_dataset:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("dataset", "runfile"),
+        code=library("study.dataset", "study.runfile"),
     script:
         "../scripts/benchmark_dataset.py"

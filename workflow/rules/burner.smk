@@ -15,7 +15,9 @@ rule burner_run:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("burner", "plant", "study", "model", "tasks"),
+        code=library(
+            "learning.burner", "control.plant", "study.pairs", "control.model", "control.tasks"
+        ),
         pair=burner_pair,
         reference_task=config["example_task"],
     script:
@@ -42,7 +44,14 @@ rule simulate:
         runtime=20,
     params:
         code=library(
-            "simulator", "burner", "plant", "model", "tasks", "ocp", "drive_ocp", "codegen"
+            "learning.simulator",
+            "learning.burner",
+            "control.plant",
+            "control.model",
+            "control.tasks",
+            "control.ocp",
+            "control.drive_ocp",
+            "control.codegen",
         ),
         config=simulator_config,
     script:
@@ -71,7 +80,9 @@ rule train_network:
         mem_mb=2000,
         runtime=30,
     params:
-        code=library("network", "burner_data", "training"),
+        code=library(
+            "learning.network", "learning.burner_data", "learning.training", "base.runtime"
+        ),
         split=study_params,
         tasks=config["tasks"],
         systems=SYSTEMS,
@@ -103,7 +114,9 @@ rule learning_curve:
         mem_mb=2000,
         runtime=60,
     params:
-        code=library("network", "burner_data", "training"),
+        code=library(
+            "learning.network", "learning.burner_data", "learning.training", "base.runtime"
+        ),
         split=SPLIT,
         tasks=config["tasks"],
         systems=SYSTEMS,

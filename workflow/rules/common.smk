@@ -9,18 +9,22 @@ from snakemake.utils import validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
-from hotstart.config import build_systems, check_config  # noqa: E402
-from hotstart.fleet import fleet_document, is_generated  # noqa: E402
-from hotstart.runtime import module_closure  # noqa: E402
-from hotstart.simulator import burner_method, method_fidelity, rollout_structures  # noqa: E402
-from hotstart.split import split_document  # noqa: E402
-from hotstart.study import (  # noqa: E402
+from hotstart.base.closure import module_closure, module_path  # noqa: E402
+from hotstart.learning.simulator import (  # noqa: E402
+    burner_method,
+    method_fidelity,
+    rollout_structures,
+)
+from hotstart.study.config import build_systems, check_config  # noqa: E402
+from hotstart.study.fleet import fleet_document, is_generated  # noqa: E402
+from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
     pair_config,
     plant_structure,
     system_ids,
     task_numbers,
 )
+from hotstart.study.split import split_document  # noqa: E402
 
 validate(config, schema="../schemas/config.schema.yaml")
 if is_generated(config):  # a generated fleet replaces the hand-written systems
@@ -91,7 +95,7 @@ def pair_rollout(wildcards):
 @functools.lru_cache(maxsize=None)
 def _digest(module):
     """SHA-256 of a library module's source (first 16 hex digits)."""
-    return hashlib.sha256((LIBRARY / f"{module}.py").read_bytes()).hexdigest()[:16]
+    return hashlib.sha256(module_path(LIBRARY, module).read_bytes()).hexdigest()[:16]
 
 
 @functools.lru_cache(maxsize=None)
@@ -269,12 +273,12 @@ def predict_code(wildcards):
     """The library modules a method's predictions use."""
     method = wildcards.method
     if method == "direct":
-        return library("predict", "forest", "runtime")
+        return library("study.predict", "learning.forest", "base.runtime")
     if method.startswith("burner"):
-        return library("predict", "network", "burner_data", "runtime")
+        return library("study.predict", "learning.network", "learning.burner_data", "base.runtime")
     if method.startswith("segment"):
-        return library("predict", "evidence", "runfile", "runtime")
-    return library("predict", "training", "evidence", "runtime")
+        return library("study.predict", "study.baselines", "study.runfile", "base.runtime")
+    return library("study.predict", "learning.training", "study.baselines", "base.runtime")
 
 
 SPLIT_SEEDS = [int(s) for s in EVIDENCE["split_seeds"]]
@@ -346,6 +350,7 @@ def final_outputs():
         "results/split.json",
         "results/table1.csv",
         "results/table1.md",
+        "results/table1.rst",
         "results/table1.html",
         "results/predictions.csv",
         *expand("results/figures/{name}.{ext}", name=FIGURES, ext=["png", "pdf"]),

@@ -14,7 +14,7 @@ rule fleet:
         mem_mb=200,
         runtime=2,
     params:
-        code=library("runtime"),
+        code=library("base.runtime"),
         fleet=fleet_document(config),
     script:
         "../scripts/fleet.py"
@@ -35,7 +35,7 @@ rule split:
         mem_mb=200,
         runtime=2,
     params:
-        code=library("runtime"),
+        code=library("base.runtime"),
         split=study_params,
     script:
         "../scripts/split.py"
@@ -60,7 +60,7 @@ rule train_forest:
         mem_mb=1000,
         runtime=10,
     params:
-        code=library("forest", "training", "dataset"),
+        code=library("learning.forest", "learning.training", "study.dataset"),
         split=study_params,
         tasks=config["tasks"],
         forest=config["forest"],

@@ -19,7 +19,7 @@ rule study_table:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("table1", "runfile", "simulator"),
+        code=library("study.table1", "study.runfile", "learning.simulator"),
         split=study_params,
         methods=study_methods,
         key=study_key,
@@ -42,6 +42,7 @@ rule table1_splits:
             caption="../report/table1_summary.rst",
             category="Evidence",
         ),
+        rst="results/evidence/table1_summary.rst",
     log:
         "results/logs/table1_splits.log",
     benchmark:
@@ -53,7 +54,7 @@ rule table1_splits:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("evidence", "table1", "runtime"),
+        code=library("study.evidence", "study.table1", "base.runtime"),
         level=EVIDENCE["level"],
     script:
         "../scripts/table1_splits.py"
@@ -83,7 +84,7 @@ rule precision_curve:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("evidence", "table1", "runfile"),
+        code=library("study.evidence", "study.table1", "study.runfile"),
         split=SPLIT,
         lams=EVIDENCE["precision_lams"],
     script:
@@ -111,7 +112,7 @@ rule training_fraction:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("evidence", "runtime"),
+        code=library("study.evidence", "base.runtime"),
         level=EVIDENCE["level"],
         n_pairs=len(SYSTEMS) * len(TASKS),
         untrained=UNTRAINED_SYSTEMS,
@@ -146,7 +147,14 @@ rule fidelity_labels:
         runtime=30,
     params:
         code=library(
-            "fidelity", "drive_ocp", "simulator", "ilc", "ocp", "plant", "model", "codegen"
+            "study.fidelity",
+            "control.drive_ocp",
+            "learning.simulator",
+            "control.ilc",
+            "control.ocp",
+            "control.plant",
+            "control.model",
+            "control.codegen",
         ),
         config={k: config[k] for k in ("N", "dt", "model", "ilc", "simulation", "simulator")},
         machines=EVIDENCE["fidelity_machines"],
@@ -179,7 +187,7 @@ for figure in EVIDENCE_FIGURES:
             mem_mb=500,
             runtime=5,
         params:
-            code=library("figures", "runfile", "table1"),
+            code=library("study.figures", "study.runfile", "study.table1"),
             figure=figure,
         script:
             "../scripts/figure.py"
@@ -205,7 +213,7 @@ rule hybrid_predict:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("diagnosis", "runfile"),
+        code=library("study.diagnosis", "study.runfile"),
     script:
         "../scripts/hybrid_predict.py"
 
@@ -231,7 +239,7 @@ rule hybrid_table:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("table1", "runfile"),
+        code=library("study.table1", "study.runfile"),
         split=SPLIT,
         methods=HYBRID_METHODS,
         paper=PAPER_FLEET,

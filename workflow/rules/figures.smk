@@ -20,7 +20,7 @@ rule fig3_input_parametrization:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "tasks", "runfile"),
+        code=library("study.figures", "control.tasks", "study.runfile"),
         figure="fig3",
     script:
         "../scripts/figure.py"
@@ -46,7 +46,7 @@ rule fig5_tasks:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "tasks", "runfile"),
+        code=library("study.figures", "control.tasks", "study.runfile"),
         figure="fig5",
         tasks=config["tasks"],
         N=config["N"],
@@ -76,7 +76,7 @@ rule fig6_benchmark_ilc:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "tasks", "runfile"),
+        code=library("study.figures", "control.tasks", "study.runfile"),
         figure="fig6",
     script:
         "../scripts/figure.py"
@@ -102,7 +102,7 @@ rule fig7_network:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "runfile"),
+        code=library("study.figures", "study.runfile"),
         figure="fig7",
     script:
         "../scripts/figure.py"
@@ -134,7 +134,7 @@ rule fig8_hotstart:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "tasks", "runfile"),
+        code=library("study.figures", "control.tasks", "study.runfile"),
         figure="fig8",
     script:
         "../scripts/figure.py"
@@ -163,7 +163,7 @@ rule network_loss:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "runfile"),
+        code=library("study.figures", "study.runfile"),
         figure="network_loss",
     script:
         "../scripts/figure.py"
@@ -186,7 +186,7 @@ rule fig_learning_curve:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("figures", "runfile"),
+        code=library("study.figures", "study.runfile"),
         figure="learning_curve",
     script:
         "../scripts/figure.py"

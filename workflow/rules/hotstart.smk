@@ -47,7 +47,15 @@ rule hotstart_ilc:
         runtime=5,
     params:
         code=library(
-            "model", "tasks", "plant", "ocp", "ilc", "study", "runfile", "runtime", "codegen"
+            "control.model",
+            "control.tasks",
+            "control.plant",
+            "control.ocp",
+            "control.ilc",
+            "study.pairs",
+            "study.runfile",
+            "base.runtime",
+            "control.codegen",
         ),
         pair=benchmark_pair,
     script:
@@ -62,6 +70,7 @@ rule table1:
         csv="results/table1.csv",
         md="results/table1.md",
         html=report("results/table1.html", caption="../report/table1.rst", category="Table I"),
+        rst="results/table1.rst",
     log:
         "results/logs/table1.log",
     benchmark:
@@ -73,7 +82,7 @@ rule table1:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("table1", "runfile"),
+        code=library("study.table1", "study.runfile"),
         split=SPLIT,
         methods=METHODS,
         fidelity=FIDELITY,
@@ -102,7 +111,7 @@ rule diagnostics:
         mem_mb=1000,
         runtime=5,
     params:
-        code=library("diagnostics", "table1", "runfile"),
+        code=library("study.diagnostics", "study.table1", "study.runfile"),
         split=SPLIT,
         methods=METHODS,
     script:

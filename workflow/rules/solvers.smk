@@ -14,7 +14,7 @@ rule build_solver:
         mem_mb=1500,
         runtime=10,
     params:
-        code=library("model", "ocp", "drive_ocp", "codegen"),
+        code=library("control.model", "control.ocp", "control.drive_ocp", "control.codegen"),
         N=config["N"],
         dt=config["dt"],
         delay_ticks=config["simulator"]["plant_extras"]["delay_ticks"],
@@ -38,7 +38,7 @@ rule build_rollout:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("plant", "model", "codegen"),
+        code=library("control.plant", "control.model", "control.codegen"),
         N=config["N"],
         dt=config["dt"],
         ticks_per_sample=config["simulation"]["ticks_per_sample"],

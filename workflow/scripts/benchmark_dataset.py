@@ -2,16 +2,16 @@
 
 import io
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
 import numpy as np  # noqa: E402
 
-from hotstart.dataset import build_dataset  # noqa: E402
-from hotstart.runfile import load  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study.dataset import build_dataset  # noqa: E402
+from hotstart.study.runfile import load  # noqa: E402
 
 table, refs = build_dataset([load(path) for path in snakemake.input.runs])  # noqa: F821
 write_atomic(snakemake.output.table, table.to_csv(index=False))  # noqa: F821

@@ -3,14 +3,14 @@
 import sys
 import time
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-from hotstart.runfile import dumps  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.study import make_plant, make_steps, pair_record, run_pair  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study.pairs import make_plant, make_steps, pair_record, run_pair  # noqa: E402
+from hotstart.study.runfile import dumps  # noqa: E402
 
 pc = snakemake.params.pair  # noqa: F821
 control, correction = make_steps(pc, snakemake.input.control, snakemake.input.correction)  # noqa: F821

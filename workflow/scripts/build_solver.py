@@ -1,12 +1,12 @@
 """Rule build_solver: compile one NLP (control, correction or drive control step) to a library."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-from hotstart.drive_ocp import DriveControlStep  # noqa: E402
-from hotstart.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
+from hotstart.control.drive_ocp import DriveControlStep  # noqa: E402
+from hotstart.control.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
 
 STEPS = {"control_step": ControlStep, "correction_step": CorrectionStep,
          "drive_control_step": DriveControlStep}

@@ -1,6 +1,6 @@
 """Rule burner_run: one real machine's response to the fixed default control parameters."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -8,12 +8,12 @@ limit_threads(snakemake.threads)  # noqa: F821
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from hotstart.burner import burner_run, default_parameters  # noqa: E402
-from hotstart.model import ModelParams  # noqa: E402
-from hotstart.ocp import ControlStep  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.study import make_plant  # noqa: E402
-from hotstart.tasks import Task  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.control.model import ModelParams  # noqa: E402
+from hotstart.control.ocp import ControlStep  # noqa: E402
+from hotstart.control.tasks import Task  # noqa: E402
+from hotstart.learning.burner import burner_run, default_parameters  # noqa: E402
+from hotstart.study.pairs import make_plant  # noqa: E402
 
 pc = snakemake.params.pair  # noqa: F821
 reference = Task.from_dict(snakemake.params.reference_task)  # noqa: F821

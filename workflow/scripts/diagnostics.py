@@ -1,19 +1,19 @@
 """Rule diagnostics: prediction errors and hot-start outcomes per method and validation pair."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
 import pandas as pd  # noqa: E402
 
-from hotstart.diagnostics import (  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study.diagnostics import (  # noqa: E402
     benchmark_predictions,
     diagnostics_table,
     prediction_rows,
 )
-from hotstart.runfile import load  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.study.runfile import load  # noqa: E402
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]

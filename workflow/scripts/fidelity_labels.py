@@ -1,17 +1,17 @@
 """Rule fidelity_labels: do the simulator's labels agree with its machines? (each fidelity)"""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
 from pathlib import Path  # noqa: E402
 
-from hotstart.drive_ocp import DriveControlStep  # noqa: E402
-from hotstart.fidelity import check_labels, summary  # noqa: E402
-from hotstart.ocp import ControlStep  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.study import make_steps  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.control.drive_ocp import DriveControlStep  # noqa: E402
+from hotstart.control.ocp import ControlStep  # noqa: E402
+from hotstart.study.fidelity import check_labels, summary  # noqa: E402
+from hotstart.study.pairs import make_steps  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 config = params.config

@@ -1,13 +1,13 @@
 """Rules fig3_input_parametrization ... fig8_hotstart: one figure, as PNG and PDF."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-from hotstart import figures  # noqa: E402
-from hotstart.runfile import load  # noqa: E402
-from hotstart.tasks import tasks_from_config  # noqa: E402
+from hotstart.control.tasks import tasks_from_config  # noqa: E402
+from hotstart.study import figures  # noqa: E402
+from hotstart.study.runfile import load  # noqa: E402
 
 params, inp = snakemake.params, snakemake.input  # noqa: F821
 if params.figure == "fig7":

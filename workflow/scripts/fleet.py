@@ -2,7 +2,7 @@
 
 import yaml
 
-from hotstart.runtime import redirect_log, write_atomic
+from hotstart.base.runtime import redirect_log, write_atomic
 
 redirect_log(snakemake.log[0])  # noqa: F821
 fleet = snakemake.params.fleet  # noqa: F821

@@ -3,15 +3,15 @@
 import sys
 import time
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
 
-from hotstart.runfile import dumps, load, prediction_for  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.study import make_plant, make_steps, pair_record, run_pair  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study.pairs import make_plant, make_steps, pair_record, run_pair  # noqa: E402
+from hotstart.study.runfile import dumps, load, prediction_for  # noqa: E402
 
 pc = snakemake.params.pair  # noqa: F821
 method = snakemake.wildcards.method  # noqa: F821

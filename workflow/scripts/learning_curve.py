@@ -1,6 +1,6 @@
 """Rule learning_curve: held-out loss of the network against the number of simulated samples."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -9,9 +9,9 @@ import sys  # noqa: E402
 
 import pandas as pd  # noqa: E402
 
-from hotstart.burner_data import network_datasets, subsample  # noqa: E402
-from hotstart.network import train_network  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.learning.burner_data import network_datasets, subsample  # noqa: E402
+from hotstart.learning.network import train_network  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 settings = {**params.network, "threads": snakemake.threads}  # noqa: F821

@@ -1,16 +1,16 @@
 """Rule precision_curve: Table I of starts on the segment from converged to benchmark, and of
 every method, as points (initial motion, iterations saved)."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
 import pandas as pd  # noqa: E402
 
-from hotstart.runfile import load  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.table1 import table1  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study.runfile import load  # noqa: E402
+from hotstart.study.table1 import table1  # noqa: E402
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]

@@ -1,6 +1,6 @@
 """Rule predict: one method's hot-start (p, theta_ref) for every pair it covers."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -10,8 +10,8 @@ import json  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from hotstart import predict  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study import predict  # noqa: E402
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 method = snakemake.wildcards.method  # noqa: F821
@@ -24,15 +24,15 @@ if method == "direct":
 elif method.startswith("burner"):
     import torch
 
-    from hotstart.burner_data import load_burner_runs
-    from hotstart.network import TrainedNetwork
+    from hotstart.learning.burner_data import load_burner_runs
+    from hotstart.learning.network import TrainedNetwork
 
     torch.set_num_threads(snakemake.threads)  # noqa: F821
     net = TrainedNetwork.from_state(torch.load(inp.model, weights_only=True))
     burners = load_burner_runs(dict(zip(params.systems, inp.burner, strict=True)))
     doc = {**predict.predict_burner(net, burners, pairs, params.tasks), "method": method}
 elif method.startswith("segment"):
-    from hotstart.runfile import load
+    from hotstart.study.runfile import load
 
     runs = [load(path) for path in inp.benchmark]
     first = (np.array([r["p"][0] for r in runs]), np.array([r["theta_ref"][0] for r in runs]))
@@ -41,7 +41,7 @@ elif method.startswith("segment"):
         raise ValueError("segment predictions: the benchmark runs are not the validation pairs")
     doc = predict.predict_segment(method, first, last, pairs, float(method.removeprefix("segment")))
 elif method in ("mean", "copy", "oracle"):
-    from hotstart.training import converged_targets
+    from hotstart.learning.training import converged_targets
 
     table, refs = pd.read_csv(inp.dataset), np.load(inp.theta_ref)
     if method == "oracle":

@@ -1,6 +1,6 @@
 """Rule simulate: one shard of the randomized simulated set of the burner-run approach."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -11,13 +11,13 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from hotstart.burner import default_parameters  # noqa: E402
-from hotstart.drive_ocp import DriveControlStep  # noqa: E402
-from hotstart.model import ModelParams  # noqa: E402
-from hotstart.ocp import ControlStep  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.simulator import shard_indices, simulate_samples  # noqa: E402
-from hotstart.tasks import Task  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.control.drive_ocp import DriveControlStep  # noqa: E402
+from hotstart.control.model import ModelParams  # noqa: E402
+from hotstart.control.ocp import ControlStep  # noqa: E402
+from hotstart.control.tasks import Task  # noqa: E402
+from hotstart.learning.burner import default_parameters  # noqa: E402
+from hotstart.learning.simulator import shard_indices, simulate_samples  # noqa: E402
 
 config = snakemake.params.config  # noqa: F821
 n, dt = int(config["N"]), float(config["dt"])

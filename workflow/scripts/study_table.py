@@ -1,13 +1,13 @@
 """Rule study_table: Table I of one study (split) for the methods the evidence compares."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.simulator import method_fidelity  # noqa: E402
-from hotstart.table1 import load_study_runs, table1  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.learning.simulator import method_fidelity  # noqa: E402
+from hotstart.study.table1 import load_study_runs, table1  # noqa: E402
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]

@@ -1,6 +1,6 @@
 """Rule train_forest: the direct approach's two forests, trained on the real training pairs."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -12,9 +12,9 @@ import joblib  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from hotstart.forest import forest_inputs, train_direct  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
-from hotstart.training import converged_targets  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.learning.forest import forest_inputs, train_direct  # noqa: E402
+from hotstart.learning.training import converged_targets  # noqa: E402
 
 params = snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["train"]]

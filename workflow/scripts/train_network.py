@@ -1,6 +1,6 @@
 """Rule train_network: the two-legged network on the simulated set and the real training pairs."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -12,9 +12,13 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import torch  # noqa: E402
 
-from hotstart.burner_data import burner_gap, load_burner_runs, network_datasets  # noqa: E402
-from hotstart.network import train_network  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.learning.burner_data import (  # noqa: E402
+    burner_gap,
+    load_burner_runs,
+    network_datasets,
+)
+from hotstart.learning.network import train_network  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 settings = {**params.network, "threads": snakemake.threads}  # noqa: F821

@@ -2,7 +2,7 @@
 training tasks per training system, on each study's validation pairs and on the systems never
 trained on."""
 
-from hotstart.runtime import limit_threads, redirect_log
+from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
@@ -11,8 +11,8 @@ import sys  # noqa: E402
 
 import pandas as pd  # noqa: E402
 
-from hotstart.evidence import t_interval  # noqa: E402
-from hotstart.runtime import write_atomic  # noqa: E402
+from hotstart.base.runtime import write_atomic  # noqa: E402
+from hotstart.study.evidence import t_interval  # noqa: E402
 
 inp, params = snakemake.input, snakemake.params  # noqa: F821
 rows = pd.concat([pd.read_csv(p, dtype={"system": str, "fidelity": str}) for p in inp.tables],

@@ -1,6 +1,14 @@
-"""Library of the hot-starting study: slider-crank model, plants, ILC, models and metrics.
+"""Library of the hot-starting study (Willems et al., CCTA 2022), in three layers on a base.
 
-Modules map to the paper (Willems et al., CCTA 2022): ``model`` (Appendix, Eq. 11-12),
-``tasks`` (Sec. III-B/D, Eq. 9-10), ``plant`` (Sec. III-C), ``ocp`` (Sec. II-A, Eq. 2-6),
-``ilc`` (Eq. 7-8 and the convergence rule).
+- ``control``: the slider-crank model P-hat, the tasks and the input parametrization, the
+  simulated machines, the two optimization steps and the ILC loop (Sec. II-A, III, Appendix).
+- ``learning``: the hot-start models and their data: the forests of the direct approach, the
+  burner run, the randomized simulator and the two-legged network (Sec. IV-B, IV-C).
+- ``study``: the paper's protocol on top of both: config, fleet, split, the ILC run of a pair,
+  run files, the dataset, predictions, Table I, diagnostics, the evidence and the figures
+  (Sec. IV-A, V).
+- ``base``: what every layer may use: process set-up, atomic writes, provenance, shared keys.
+
+Imports go one way: control uses base; learning uses control and base; study uses all.
+``tests/test_architecture.py`` checks every import, lazy ones included.
 """

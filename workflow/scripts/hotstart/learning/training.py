@@ -5,9 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .dataset import theta_ref_key
-
-P_COLUMNS = ["p1", "p2", "p3", "p4"]
+from ..base.keys import P_COLUMNS, theta_ref_key
 
 
 def converged_targets(table: pd.DataFrame, refs, pairs: list[tuple[int, int]],

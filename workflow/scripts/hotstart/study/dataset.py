@@ -5,16 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..base.keys import theta_ref_key
 from .runfile import initial_motion
 
 COLUMNS = ("system", "task", "x_min", "k_left", "k_right", "p1", "p2", "p3", "p4",
            "iterations_to_converge", "converged", "failed", "n_iterations", "initial_motion",
            "first_max_nu", "final_J")
-
-
-def theta_ref_key(system: int, task: int) -> str:
-    """Key of a pair in theta_ref.npz, e.g. ``sys1_task11``."""
-    return f"sys{system}_task{task:02d}"
 
 
 def dataset_row(rec: dict) -> dict:

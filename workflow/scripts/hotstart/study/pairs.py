@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .ilc import ILCRun, ILCSettings, iterations_to_converge, run_ilc
-from .model import ModelParams
-from .ocp import ControlStep, CorrectionStep
-from .plant import Plant, PlantParams, Structure
+from ..base.runtime import config_hash
+from ..control.ilc import ILCRun, ILCSettings, iterations_to_converge, run_ilc
+from ..control.model import ModelParams
+from ..control.ocp import ControlStep, CorrectionStep
+from ..control.plant import Plant, PlantParams, Structure
+from ..control.tasks import Task, tasks_from_config
 from .runfile import run_record
-from .runtime import config_hash
-from .tasks import Task, tasks_from_config
 
 
 def system_ids(config: dict) -> list[int]:

@@ -20,12 +20,12 @@ import dataclasses
 
 import numpy as np
 
+from ..control.drive_ocp import DriveControlStep
+from ..control.model import ModelParams
+from ..control.ocp import ControlStep
+from ..control.plant import Plant, PlantParams, Structure
+from ..control.tasks import Task
 from .burner import burner_run
-from .drive_ocp import DriveControlStep
-from .model import ModelParams
-from .ocp import ControlStep
-from .plant import Plant, PlantParams, Structure
-from .tasks import Task
 
 PERTURBED = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g", "k_t")
 

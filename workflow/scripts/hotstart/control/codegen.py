@@ -7,7 +7,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-from .runtime import write_atomic
+from ..base.runtime import write_atomic
 
 
 def compile_c(write_c: Callable[[str], None], library: str | os.PathLike,

@@ -10,8 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .runtime import write_atomic  # noqa: E402
-from .tasks import Task, tau_from_p  # noqa: E402
+from ..base.runtime import write_atomic  # noqa: E402
+from ..control.tasks import Task, tau_from_p  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 9,
                      "axes.grid": True, "grid.alpha": 0.3})

@@ -20,14 +20,14 @@ import dataclasses
 import numpy as np
 import pandas as pd
 
-from .drive_ocp import DriveControlStep
-from .ilc import ILCSettings, constraint_violation, run_ilc
-from .model import ModelParams
-from .ocp import ControlStep, CorrectionStep
-from .plant import Plant, PlantParams, Structure
-from .simulator import draw_machine, draw_task, plant_substeps, virtual_plant
-from .study import converged_at
-from .tasks import Task
+from ..control.drive_ocp import DriveControlStep
+from ..control.ilc import ILCSettings, constraint_violation, run_ilc
+from ..control.model import ModelParams
+from ..control.ocp import ControlStep, CorrectionStep
+from ..control.plant import Plant, PlantParams, Structure
+from ..control.tasks import Task
+from ..learning.simulator import draw_machine, draw_task, plant_substeps, virtual_plant
+from .pairs import converged_at
 
 
 def _plant(machine: PlantParams, config: dict, rollouts: dict[str, str]) -> Plant:

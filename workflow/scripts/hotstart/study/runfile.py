@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .ilc import ILCRun
-from .runtime import package_versions
-from .tasks import Task
+from ..base.runtime import package_versions
+from ..control.ilc import ILCRun
+from ..control.tasks import Task
 
 SCHEMA_VERSION = 1
 SIGNALS = ("theta_ref", "tau_ff", "tau", "theta", "x_slider", "alpha")

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import ModelParams
-from .ocp import ControlStep
-from .plant import Plant
-from .tasks import Task, tau_from_p
+from ..control.model import ModelParams
+from ..control.ocp import ControlStep
+from ..control.plant import Plant
+from ..control.tasks import Task, tau_from_p
 
 
 def default_parameters(control: ControlStep, model: ModelParams,

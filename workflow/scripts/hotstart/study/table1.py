@@ -169,6 +169,26 @@ def markdown_to_html(text: str, title: str) -> str:
     return "\n".join(out) + "\n"
 
 
+def markdown_to_rst(text: str, title: str) -> str:
+    """A Markdown pipe table and the paragraphs after it as reStructuredText (a list-table), so
+    that the report's opening page can include the table itself."""
+    lines = text.strip().splitlines()
+    rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in lines
+            if line.startswith("|") and not set(line.replace("|", "").strip()) <= {"-"}]
+    notes = [line for line in lines if line.strip() and not line.startswith("|")]
+
+    def cell(text: str) -> str:
+        return text.replace("\\", "\\\\").replace("*", "\\*").replace("`", "\\`") or " "
+
+    out = [f".. list-table:: {title}", "   :header-rows: 1", ""]
+    for row in rows:
+        out.append(f"   * - {cell(row[0])}")
+        out += [f"     - {cell(c)}" for c in row[1:]]
+    out.append("")
+    out += [cell(n) + "\n" for n in notes]
+    return "\n".join(out).rstrip() + "\n"
+
+
 def load_study_runs(pairs: list[tuple[int, int]], benchmark: list[str], hotstart: list[str],
                     methods: list[str]) -> tuple[dict, dict[str, dict]]:
     """The benchmark and each method's run records of a study's validation pairs, by pair.

@@ -11,8 +11,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from .forest import DirectModel
-    from .network import TrainedNetwork
+    from ..learning.forest import DirectModel
+    from ..learning.network import TrainedNetwork
 
 TASK_KEYS = ("x_min", "k_left", "k_right")
 
@@ -29,7 +29,7 @@ def _document(method: str, pairs: list[tuple[int, int]], p: np.ndarray,
 
 def predict_direct(model: DirectModel, pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
     """Forest 1 on [x_min, k_left, k_right, s], forest 2 on forest 1's p."""
-    from .forest import forest_inputs
+    from ..learning.forest import forest_inputs
 
     x = forest_inputs([tasks[t - 1] for _, t in pairs], [s for s, _ in pairs])
     p, theta = model.predict(x)
@@ -66,15 +66,15 @@ def predict_mean(p_train: np.ndarray, theta_train: np.ndarray,
 
 def predict_oracle(p_conv: np.ndarray, theta_conv: np.ndarray,
                    pairs: list[tuple[int, int]]) -> dict:
-    """The ceiling: every pair's own benchmark's converged p and theta_ref (it uses the answer)."""
+    """The reference: every pair's own benchmark's converged p and theta_ref (the answer)."""
     return _document("oracle", pairs, p_conv, theta_conv)
 
 
 def predict_copy(p_train: np.ndarray, theta_train: np.ndarray, train: list[tuple[int, int]],
                  pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
     """The baseline without learning: the converged p and theta_ref of the most similar
-    training pair (``evidence.copy_donor``); each entry names its donor."""
-    from .evidence import copy_donor
+    training pair (``baselines.copy_donor``); each entry names its donor."""
+    from .baselines import copy_donor
 
     index = {pair: i for i, pair in enumerate(train)}
     donors = [copy_donor(pair, train, tasks) for pair in pairs]
@@ -93,7 +93,7 @@ def predict_segment(method: str, first: tuple[np.ndarray, np.ndarray],
     ``first`` and ``last``: (p, theta_ref) arrays (pairs x ...) of the benchmark's first and last
     iterations.
     """
-    from .evidence import segment_start
+    from .baselines import segment_start
 
     p, theta = segment_start(first, last, lam)
     return _document(method, pairs, p, theta)

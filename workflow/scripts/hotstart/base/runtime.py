@@ -79,23 +79,3 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-
-
-def module_closure(folder: str | os.PathLike, modules: tuple[str, ...]) -> list[str]:
-    """``modules`` of the package in ``folder`` and every module they import at their top level
-    (relative imports, followed transitively), sorted. Imports inside functions are lazy on
-    purpose and are not followed: a rule that uses one lists it itself."""
-    import ast
-
-    seen: set[str] = set()
-    todo = list(modules)
-    while todo:
-        name = todo.pop()
-        if name in seen:
-            continue
-        seen.add(name)
-        tree = ast.parse(Path(folder, f"{name}.py").read_text())
-        for node in tree.body:
-            if isinstance(node, ast.ImportFrom) and node.level == 1:
-                todo += [node.module.split(".")[0]] if node.module else [a.name for a in node.names]
-    return sorted(seen)

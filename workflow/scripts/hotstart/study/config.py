@@ -6,9 +6,9 @@ from pathlib import Path
 
 import yaml
 
+from ..control.model import ModelParams
+from ..control.tasks import Task
 from .fleet import check_distribution, draw_fleet, is_generated
-from .model import ModelParams
-from .tasks import Task
 
 
 class ConfigError(ValueError):
@@ -107,7 +107,7 @@ def check_integration_steps(config: dict) -> None:
     """
     import numpy as np
 
-    from .model import CRANK_TERMS
+    from ..control.model import CRANK_TERMS
 
     sim = config["simulation"]
     h = float(config["dt"]) / int(sim["ticks_per_sample"]) / int(sim["substeps_per_tick"])
