@@ -24,3 +24,4 @@ groups:
 group-components:
   - ilc_benchmark=8
   - ilc_hotstart=8
+report-stylesheet: workflow/report/style.css
