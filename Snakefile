@@ -20,6 +20,8 @@ include: "workflow/rules/burner.smk"
 include: "workflow/rules/hotstart.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/evidence.smk"
+include: "workflow/rules/credit_common.smk"
+include: "workflow/rules/credit.smk"
 
 
 rule all:

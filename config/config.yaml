@@ -177,9 +177,23 @@ simulator:
   friction_std: {tau_c: 0.1, f_c: 2.0}
   # Tasks of the virtual machines: x_min uniform, k_left and k_right uniform integers.
   task_ranges: {x_min: [0.070, 0.080], k_left: [40, 52], k_right: [40, 52]}
-  # Used by fidelity: plant only (the approximate simulator has none of these).
+  # Used by fidelity plant (the approximate simulator has none of these): drive lag and play as
+  # [mean, standard deviation], normal (the lag floored at 3 RK4 steps, the play at 0); the play
+  # contact's stiffness and damping and the encoder are the rigs' (fidelity consistent too).
   plant_extras: {T_lag: [3.5e-3, 0.5e-3], delay_ticks: 2, play: [3.5e-3, 1.0e-3],
                  stiffness: 1.0e+4, damping: 1.0, cpr: 8192}
+  # The priors of fidelity consistent, its own keys: drive lag and play [mean, standard
+  # deviation], the drive's delay in controller ticks, Coulomb friction means and standard
+  # deviations. Their means are also the drive knowledge of the drive_model start (evidence).
+  # They are the fleet's own statistics (the machines' lag 4.0 / 3.5 / 3.0 ms, play 3.5 / 2.5 /
+  # 4.5 mrad, delay 2 ticks, friction means 0.25 N m and 5 N): the evidence's prior-shift sweep
+  # (evidence/priors) and its drive_model baseline say how much of a result rests on them.
+  consistent:
+    T_lag: [3.5e-3, 0.5e-3]
+    delay_ticks: 2
+    play: [3.5e-3, 1.0e-3]
+    friction_mean: {tau_c: 0.25, f_c: 5.0}
+    friction_std: {tau_c: 0.1, f_c: 2.0}
   pid: {Kp: 10.0, Ki: 0.0, Kd: 0.15}   # the rigs' PID, known to the engineer
 
 # The two-legged network (Fig. 7).
@@ -215,3 +229,29 @@ evidence:
   fraction_splits: 5               # splits per fraction: the first 5 split seeds
   fidelity_machines: 20            # virtual machines of the label check
   level: 0.95                      # Student-t intervals of the mean over splits
+  # Who earns the saved iterations (evidence_credit): starts that know what the consistent
+  # simulator knows without learning (drive_model), the machine itself (true_model, a
+  # reference), the converged alpha of the copy donor (transfer) and the consistent network
+  # trained on the simulated set alone (burner_sim_only), each beside the learned methods.
+  credit_methods: [transfer, drive_model, true_model, burner_sim_only]
+  # Priors that can be wrong (evidence_priors, default split): each entry changes
+  # simulator/consistent; each gets its own simulated set, consistent network, burner runs and
+  # drive_model start.
+  priors:
+    lag2: {T_lag: [2.0e-3, 0.5e-3]}
+    lag5: {T_lag: [5.0e-3, 0.5e-3]}
+    delay1: {delay_ticks: 1}
+    delay3: {delay_ticks: 3}
+    friction_half: {friction_mean: {tau_c: 0.125, f_c: 2.5}, friction_std: {tau_c: 0.05, f_c: 1.0}}
+    friction_double: {friction_mean: {tau_c: 0.5, f_c: 10.0}, friction_std: {tau_c: 0.2, f_c: 4.0}}
+  # Fleets never seen (evidence_fleets): generated fleets of `machines` machines drawn from
+  # fleet/distribution, one per seed; each runs the paper's protocol (`train_systems` train,
+  # split/tasks_per_system tasks each, the other machines held out) with its seed as fleet/seed, split/seed, network/seed and
+  # simulator/seed; the simulator's priors stay this config's.
+  fleets: {machines: 3, train_systems: [2, 3], seeds: [101, 102, 103, 104, 105]}
+  # How much the verdict depends on the convergence rule (evidence_rules): Table I recomputed
+  # from the stored runs of every split on this grid of tolerances (ilc/nu_tolerance,
+  # ilc/cost_tolerance).
+  rule_grid: {nu_tolerance: [0.01, 0.015, 0.02, 0.03], cost_tolerance: [0.02, 0.05, 0.10]}
+  # Bootstrap intervals of the rank correlations (evidence_consistency).
+  bootstrap: {samples: 2000, seed: 2022, level: 0.95}

@@ -27,3 +27,4 @@ evidence:
   fraction_tasks: [1, 2, 3]
   fraction_splits: 2
   fidelity_machines: 2
+  fleets: {seeds: [101, 102]}

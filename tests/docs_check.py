@@ -9,7 +9,7 @@ What a page names, and how it is checked:
   ``--config`` key is a config key;
 - a backticked name right after "rule"/"rules" or before "rule"/"target"/"targets" (and the first
   cell of a table whose header is "rule"): a rule;
-- a backticked path under ``results/`` or ``{study}/``: a file or folder a rule writes
+- a backticked path under ``results/``, ``{study}/`` or ``{root}/``: a file or folder a rule writes
   (wildcards in braces, ``{a,b}`` alternatives);
 - a backticked path whose first part is a file or folder of the repository: it exists;
 - a backticked ``a/b`` whose first part is a config key: a key of the config schema (config keys
@@ -36,12 +36,12 @@ import yaml
 # Sample values of the wildcards a page may write in a path, to match paths and patterns.
 SAMPLES = {
     "system": ["1", "2"], "s": ["1"], "task": ["01", "11"], "tt": ["01"], "k": ["0"],
-    "shard": ["0"], "study": ["results", "results/evidence/split1_k7"], "seed": ["1"],
+    "shard": ["0"], "study": ["results", "results/evidence/split1_k7"], "seed": ["1", "101"],
     "tasks": ["7"], "method": ["direct", "burner", "copy", "oracle", "segment0.5"],
     "fidelity": ["approximate", "consistent"], "step": ["control_step", "drive_control_step"],
     "substeps": ["1", "2"], "structure": ["d2_k10_play_lag_enc"], "lam": ["0.5"],
     "part": ["p"], "name": ["fig8_hotstart"], "figure": ["table1_intervals"],
-    "ext": ["png"],
+    "ext": ["png"], "root": ["results", "results/evidence/fleets/fleet101"],
 }
 NO_VALUE = {"-n", "--dry-run", "--force", "-f", "--forceall", "-F", "--quiet", "-q", "--lint",
             "--list-rules", "--printshellcmds", "-p", "--rerun-incomplete", "--summary",
@@ -219,7 +219,7 @@ def check_span(wf: Workflow, page: str, span: str) -> list[str]:
     if not REPO_PATH.fullmatch(span) or "/" not in span:
         return []
     first = span.split("/")[0]
-    if first in ("results", "{study}"):
+    if first in ("results", "{study}", "{root}"):
         return [] if output_exists(wf, span) else [f"{page}: no rule writes {span}"]
     library = wf.root / "workflow" / "scripts" / "hotstart"
     for base in (wf.root, library):

@@ -153,12 +153,20 @@ def test_copy_predictions_name_their_donors(smoke):
         assert (entry["donor"]["system"], entry["donor"]["task"]) in train
 
 
+FLEETS = 2  # the smoke config's generated fleets: study roots of their own, solvers shared
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
-    "study_table": 6, "train_forest": 6, "train_network": 10, "simulate": 6, "predict": 21,
+    "study_table": 6 + FLEETS, "train_forest": 6 + FLEETS, "predict": 38 + 9 * FLEETS,
+    "simulate": 6 + 6 * 2 + 2 * 2 * FLEETS,  # 6 priors, and each fleet's two fidelities
+    "train_network": 10 + 6 + 2 * FLEETS, "train_network_sim_only": 1 + FLEETS,
+    "benchmark_ilc": 12 * (1 + FLEETS), "burner_run": 3 * (1 + FLEETS),
+    "benchmark_dataset": 1 + FLEETS,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
-    "build_solver": 4, "build_rollout": 2, "benchmark_ilc": 12,
+    "build_solver": 3 + 3, "build_rollout": 2 + 2,  # drive solvers and rollouts of delays 1, 2, 3
     "hybrid_predict": 6, "hybrid_table": 1,
+    "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,
+    "prior_shift": 1, "fig_prior_shift": 1, "fleets_summary": 1, "credit_fleets": 1,
+    "fig_fleets": 1,
 }
 
 
@@ -168,10 +176,16 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     counts = job_counts(out.stdout)
     for rule, n in EVIDENCE_JOBS.items():
         assert counts[rule] == n, (rule, counts)
-    # 2 splits x 8 validation pairs x 5 methods, the fraction studies' direct and burner runs
-    # (2 splits x (10 + 6) pairs x 2), the segment and the mean (8 each), the oracle's pairs,
-    # and the hybrid starts of the diagnosis (3 methods x 2 parts x 8 pairs).
-    assert counts["hotstart_ilc"] == 80 + 64 + 16 + 10 + 48
+    # 2 splits x 8 validation pairs x 6 split methods (direct, copy, 3 burner-run fidelities,
+    # transfer), the fraction studies' direct and burner runs (2 splits x (10 + 6) pairs x 2),
+    # the segment and the mean (8 each), the 4 shared methods (oracle, drive_model, true_model,
+    # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
+    # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
+    # each fleet's 8 validation pairs x 9 methods.
+    assert counts["hotstart_ilc"] == 96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
+    plan = out.stdout
+    assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
+    assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers
 
 
 def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):

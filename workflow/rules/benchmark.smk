@@ -4,11 +4,11 @@ rule benchmark_ilc:
         **ILC_SOLVERS,
         rollout=pair_rollout,
     output:
-        "results/benchmark/sys{system}/task{task}.json",
+        "{root}/benchmark/sys{system}/task{task}.json",
     log:
-        "results/logs/benchmark_ilc/sys{system}_task{task}.log",
+        "{root}/logs/benchmark_ilc/sys{system}_task{task}.log",
     benchmark:
-        "results/benchmarks/benchmark_ilc/sys{system}_task{task}.tsv"
+        "{root}/benchmarks/benchmark_ilc/sys{system}_task{task}.tsv"
     conda:
         STUDY_ENV
     threads: 1
@@ -38,15 +38,15 @@ rule benchmark_dataset:
         runs=benchmark_runs,
     output:
         table=report(
-            "results/benchmark/dataset.csv",
+            "{root}/benchmark/dataset.csv",
             caption="../report/dataset.rst",
             category="Benchmark",
         ),
-        theta_ref="results/benchmark/theta_ref.npz",
+        theta_ref="{root}/benchmark/theta_ref.npz",
     log:
-        "results/logs/benchmark_dataset.log",
+        "{root}/logs/benchmark_dataset.log",
     benchmark:
-        "results/benchmarks/benchmark_dataset.tsv"
+        "{root}/benchmarks/benchmark_dataset.tsv"
     conda:
         STUDY_ENV
     threads: 1

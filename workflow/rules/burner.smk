@@ -3,11 +3,11 @@ rule burner_run:
     input:
         control=ILC_SOLVERS["control"],
     output:
-        "results/burner/sys{system}.csv",
+        "{root}/burner/sys{system}.csv",
     log:
-        "results/logs/burner_run/sys{system}.log",
+        "{root}/logs/burner_run/sys{system}.log",
     benchmark:
-        "results/benchmarks/burner_run/sys{system}.tsv"
+        "{root}/benchmarks/burner_run/sys{system}.tsv"
     conda:
         STUDY_ENV
     threads: 1
@@ -31,11 +31,11 @@ rule simulate:
         label=label_solver,
         rollouts=simulator_rollouts,
     output:
-        "results/simulated/{fidelity}/shard{shard}.npz",
+        "{root}/simulated/{fidelity}/shard{shard}.npz",
     log:
-        "results/logs/simulate/{fidelity}_shard{shard}.log",
+        "{root}/logs/simulate/{fidelity}_shard{shard}.log",
     benchmark:
-        "results/benchmarks/simulate/{fidelity}_shard{shard}.tsv"
+        "{root}/benchmarks/simulate/{fidelity}_shard{shard}.tsv"
     conda:
         STUDY_ENV
     threads: 1
@@ -61,10 +61,9 @@ rule simulate:
 rule train_network:
     """The two-legged network of Fig. 7 on a simulated set and a study's real training pairs."""
     input:
+        unpack(root_dataset),
         simulated=simulated_shards,
-        burner=expand("results/burner/sys{system}.csv", system=SYSTEMS),
-        dataset="results/benchmark/dataset.csv",
-        theta_ref="results/benchmark/theta_ref.npz",
+        burner=root_burner_runs,
     output:
         model="{study}/models/network_{fidelity}.pt",
         curves="{study}/models/network_loss_{fidelity}.csv",
@@ -85,8 +84,8 @@ rule train_network:
         ),
         split=study_params,
         tasks=config["tasks"],
-        systems=SYSTEMS,
-        network=config["network"],
+        systems=root_systems_param,
+        network=root_network,
         N=config["N"],
     script:
         "../scripts/train_network.py"
@@ -125,3 +124,36 @@ rule learning_curve:
         fractions=[0.0625, 0.125, 0.25, 0.5, 1.0],
     script:
         "../scripts/learning_curve.py"
+
+
+rule train_network_sim_only:
+    """The consistent network on the simulated set alone (evidence: what the 14 real pairs add)."""
+    input:
+        unpack(root_dataset),
+        simulated=sim_only_shards,
+        burner=root_burner_runs,
+    output:
+        model="{root}/models/network_consistent_sim_only.pt",
+        curves="{root}/models/network_loss_consistent_sim_only.csv",
+        metrics="{root}/models/network_consistent_sim_only.json",
+    log:
+        "{root}/logs/train_network_consistent_sim_only.log",
+    benchmark:
+        "{root}/benchmarks/train_network_consistent_sim_only.tsv"
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    params:
+        code=library(
+            "learning.network", "learning.burner_data", "learning.training", "base.runtime"
+        ),
+        split={"train": [], "validation": []},
+        tasks=config["tasks"],
+        systems=root_systems_param,
+        network=sim_only_network,
+        N=config["N"],
+    script:
+        "../scripts/train_network.py"

@@ -13,9 +13,12 @@ from hotstart.base.closure import module_closure, module_path  # noqa: E402
 from hotstart.learning.simulator import (  # noqa: E402
     burner_method,
     method_fidelity,
+    priors,
     rollout_structures,
+    with_prior,
 )
 from hotstart.study.config import build_systems, check_config  # noqa: E402
+from hotstart.study.config import validate as validate_config  # noqa: E402
 from hotstart.study.fleet import fleet_document, is_generated  # noqa: E402
 from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
@@ -42,23 +45,102 @@ EXAMPLE_TASK = f"{example_task_number(config):02d}"
 LIBRARY = Path(os.path.relpath(Path(workflow.basedir) / "workflow" / "scripts" / "hotstart"))
 STUDY_ENV = "../envs/study.yaml"
 SPLIT = split_document(config)  # a pure function of the config: every job is planned up front
+EVIDENCE = config["evidence"]
+
+# Study roots: results/ holds the config's study; each generated fleet of the evidence
+# (evidence/fleets) is a study root of its own, results/evidence/fleets/fleet{seed}/, laid out
+# like results/ (benchmark, burner, simulated, models, predictions, hotstart). Its config is the
+# config with the fleet's machines drawn, and is built and validated when first used.
+FLEETS = EVIDENCE["fleets"]
+FLEET_SEEDS = [int(s) for s in FLEETS["seeds"]]
+SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def fleet_root(seed):
+    """The study root of the generated fleet with seed ``seed``."""
+    return f"results/evidence/fleets/fleet{int(seed)}"
+
+
+def fleet_config(seed):
+    """The config of one generated fleet: the paper's protocol on ``FLEETS['machines']`` drawn
+    machines (``FLEETS['train_systems']`` train), with the fleet's seed as fleet, split, network
+    and simulator seed; the simulator's priors stay the config's."""
+    seed = int(seed)
+    evidence = {
+        **EVIDENCE,
+        "fleets": {**FLEETS, "seeds": []},
+        "split_seeds": [seed],
+        "fraction_splits": 1,
+        "fidelities": [f for f in EVIDENCE["fidelities"] if f != "plant"],
+        "priors": {},
+    }
+    return {
+        **config,
+        "fleet": {**config["fleet"], "machines": int(FLEETS["machines"]), "seed": seed},
+        "split": {**config["split"], "seed": seed, "train_systems": FLEETS["train_systems"]},
+        "network": {**config["network"], "seed": seed},
+        "simulator": {**config["simulator"], "seed": seed},
+        "evidence": evidence,
+    }
+
+
+@functools.lru_cache(maxsize=None)
+def root_config(root):
+    """The config of a study root: the config itself for results/, else the fleet's, its
+    machines drawn and validated (schema, cross-key checks) like written ones."""
+    if root == "results":
+        return config
+    m = re.fullmatch(r"results/evidence/fleets/fleet(\d+)", root)
+    if m is None or int(m[1]) not in FLEET_SEEDS:
+        raise ValueError(f"not a study root: {root!r} (evidence/fleets/seeds: {FLEET_SEEDS})")
+    cfg = fleet_config(int(m[1]))
+    validate_config(cfg, SCHEMA)
+    return cfg
+
+
+def root_of(study):
+    """The study root a study folder belongs to: a fleet's folder, else results."""
+    m = re.match(r"results/evidence/fleets/fleet\d+", study)
+    return m[0] if m else "results"
+
+
+def wildcard_root(wildcards):
+    """The study root of a job: its ``root`` wildcard, or the root of its ``study``."""
+    return wildcards.root if hasattr(wildcards, "root") else root_of(wildcards.study)
+
+
+@functools.lru_cache(maxsize=None)
+def root_systems(root):
+    """System ids of a study root."""
+    return system_ids(root_config(root))
+
+
+def root_systems_param(wildcards):
+    """System ids of a job's study root (a params value)."""
+    return root_systems(wildcard_root(wildcards))
+
+
+FLEET_SYSTEMS = list(range(1, int(FLEETS["machines"]) + 1)) if FLEET_SEEDS else []
 
 
 wildcard_constraints:
-    system="|".join(str(s) for s in SYSTEMS),
+    system="|".join(str(s) for s in sorted({*SYSTEMS, *FLEET_SYSTEMS})),
     task="|".join(TASKS),
-    step="control_step|correction_step|drive_control_step",
+    step=r"control_step|correction_step|drive_control_step_d\d+",
     structure=r"d\d+_k\d+_[a-z_]+",
     substeps=r"\d+",
     shard=r"\d+",
-    method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z]+)?|copy)|mean|oracle|segment[0-9.]+",
-    study=r"results(/evidence/split\d+_k\d+)?",
-    fidelity="approximate|plant|consistent",
+    method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
+    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model",
+    study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+)?",
+    root=r"results(/evidence/fleets/fleet\d+)?",
+    fidelity=r"approximate|plant|consistent(-[a-z0-9_]+)?",
     lam=r"[0-9.]+",
 
 
 def solver(step, substeps):
-    """The compiled NLP of an ILC step with ``substeps`` RK4 steps per sample."""
+    """The compiled NLP of an ILC step with ``substeps`` RK4 steps per sample (one for every
+    study root)."""
     return f"results/solvers/{step}_rk{substeps}.so"
 
 
@@ -70,7 +152,13 @@ def compile_priority(wildcards):
     """Longest compile first, so that the two cores finish the build stage together: gcc time
     grows with the RK4 substeps and the step's NLP (correction_step_rk1 2.7-3.3 s,
     control_step_rk1 3.5-3.7 s, control_step_rk2 6.1-9.0 s: benchmarks/speed.py, three runs)."""
-    return 10 * int(wildcards.substeps) + STEP_SIZE[wildcards.step]
+    step = re.sub(r"_d\d+$", "", wildcards.step)  # drive_control_step_d{delay}
+    return 10 * int(wildcards.substeps) + STEP_SIZE[step]
+
+
+def drive_solver(delay_ticks):
+    """The compiled drive-aware control step of a drive delay (the consistent labels)."""
+    return solver(f"drive_control_step_d{int(delay_ticks)}", config["simulator"]["ocp_substeps"])
 
 
 ILC_SOLVERS = {
@@ -80,16 +168,24 @@ ILC_SOLVERS = {
 
 
 def rollout(structure):
-    """The compiled closed-loop rollout of a plant structure (``plant.Structure.key``)."""
+    """The compiled closed-loop rollout of a plant structure (``plant.Structure.key``), shared
+    like the solvers."""
     return f"results/solvers/rollout_{structure.key}.so"
 
 
-ROLLOUTS = {s: rollout(plant_structure(pair_config(config, s, 1))) for s in SYSTEMS}
+@functools.lru_cache(maxsize=None)
+def root_rollouts(root):
+    """The compiled rollout of each machine of a study root, by system id."""
+    cfg = root_config(root)
+    return {s: rollout(plant_structure(pair_config(cfg, s, 1))) for s in root_systems(root)}
+
+
+ROLLOUTS = root_rollouts("results")
 
 
 def pair_rollout(wildcards):
     """The compiled rollout of a pair's machine."""
-    return ROLLOUTS[int(wildcards.system)]
+    return root_rollouts(wildcard_root(wildcards))[int(wildcards.system)]
 
 
 @functools.lru_cache(maxsize=None)
@@ -108,9 +204,32 @@ def library(*modules):
     return {m: _digest(m) for m in module_closure(LIBRARY, modules)}
 
 
-def benchmark_runs(wildcards=None):
-    """All benchmark run files, one per machine-task pair."""
-    return expand("results/benchmark/sys{system}/task{task}.json", system=SYSTEMS, task=TASKS)
+def benchmark_runs(wildcards):
+    """All benchmark run files of a study root, one per machine-task pair."""
+    root = wildcard_root(wildcards)
+    return expand(
+        f"{root}/benchmark/sys{{system}}/task{{task}}.json", system=root_systems(root), task=TASKS
+    )
+
+
+def root_dataset(wildcards):
+    """The benchmark dataset of a job's study root."""
+    root = wildcard_root(wildcards)
+    return {
+        "dataset": f"{root}/benchmark/dataset.csv",
+        "theta_ref": f"{root}/benchmark/theta_ref.npz",
+    }
+
+
+def root_burner_runs(wildcards):
+    """The burner runs of a study root's machines."""
+    root = wildcard_root(wildcards)
+    return [f"{root}/burner/sys{s}.csv" for s in root_systems(root)]
+
+
+def root_fleet_document(wildcards):
+    """The machines of a study root as the workflow built them (rule fleet)."""
+    return fleet_document(root_config(wildcards.root))
 
 
 def example_run(wildcards=None):
@@ -120,7 +239,8 @@ def example_run(wildcards=None):
 
 def burner_pair(wildcards):
     """The config parts the burner run of one machine depends on."""
-    pc = pair_config(config, int(wildcards.system), example_task_number(config))
+    cfg = root_config(wildcard_root(wildcards))
+    pc = pair_config(cfg, int(wildcards.system), example_task_number(cfg))
     return {k: v for k, v in pc.items() if k not in ("task", "task_number")}
 
 
@@ -128,51 +248,93 @@ SHARDS = list(range(int(config["simulator"]["shards"])))
 FIDELITY = config["simulator"]["fidelity"]  # the simulator of method "burner"
 
 
+PRIORS = config["evidence"]["priors"]  # the prior-shift sweep's fidelities consistent-{name}
+
+
+def fidelity_simulator(fidelity, root="results"):
+    """The simulator section of a fidelity (with its priors, for consistent-{name})."""
+    return with_prior(root_config(root)["simulator"], fidelity, PRIORS)
+
+
 def simulator_config(wildcards):
     """The config parts a shard of the simulated set of one fidelity depends on."""
     keys = ("N", "dt", "model", "ilc", "simulation", "example_task")
+    root = wildcard_root(wildcards)
     return {
-        **{k: config[k] for k in keys},
-        "simulator": {**config["simulator"], "fidelity": wildcards.fidelity},
+        **{k: root_config(root)[k] for k in keys},
+        "simulator": fidelity_simulator(wildcards.fidelity, root),
     }
 
 
 def simulated_shards(wildcards):
-    """All shards of the simulated set of a fidelity."""
-    return expand(
-        "results/simulated/{fidelity}/shard{shard}.npz", fidelity=wildcards.fidelity, shard=SHARDS
-    )
+    """All shards of the simulated set of a fidelity (of the job's study root)."""
+    root = wildcard_root(wildcards)
+    return [f"{root}/simulated/{wildcards.fidelity}/shard{k}.npz" for k in SHARDS]
+
+
+def root_network(wildcards):
+    """The network settings of a job's study root (a fleet's has the fleet's seed)."""
+    return root_config(wildcard_root(wildcards))["network"]
+
+
+def sim_only_network(wildcards):
+    """The network settings of the network of the simulated set alone: no real pair."""
+    return {**root_network(wildcards), "real_weight": 0.0}
+
+
+def sim_only_shards(wildcards):
+    """The consistent simulated set of a study root (the network of the simulated set alone)."""
+    return [f"{wildcards.root}/simulated/consistent/shard{k}.npz" for k in SHARDS]
 
 
 def label_solver(wildcards):
     """The compiled NLP of the simulated set's labels at a fidelity."""
-    step = "drive_control_step" if wildcards.fidelity == "consistent" else "control_step"
-    return solver(step, config["simulator"]["ocp_substeps"])
+    sim = fidelity_simulator(wildcards.fidelity)
+    if sim["fidelity"] == "consistent":
+        return drive_solver(priors(sim)["delay_ticks"])
+    return solver("control_step", config["simulator"]["ocp_substeps"])
 
 
 def simulator_rollouts(wildcards):
     """Compiled rollouts of the virtual machines at a fidelity."""
-    sim = {**config, "simulator": {**config["simulator"], "fidelity": wildcards.fidelity}}
+    sim = {**config, "simulator": fidelity_simulator(wildcards.fidelity)}
     return [rollout(s) for s in rollout_structures(sim)]
 
 
 def benchmark_pair(wildcards):
     """The config parts the ILC run of one pair depends on."""
-    return pair_config(config, int(wildcards.system), int(wildcards.task))
+    return pair_config(
+        root_config(wildcard_root(wildcards)), int(wildcards.system), int(wildcards.task)
+    )
 
 
 # Hot-start studies. A study is one split of the pairs into training and validation pairs, with
 # its own models, predictions, hot-started runs and Table I: "results" is the config's split;
 # "results/evidence/split{seed}_k{tasks}" one of the evidence sweep (tasks per training system).
 METHODS = list(config["hotstart"]["methods"])
-EVIDENCE = config["evidence"]
 DEFAULT_K = int(config["split"]["tasks_per_system"])
+CREDIT_METHODS = list(EVIDENCE["credit_methods"])  # baselines that know what the simulator knows
 SPLIT_METHODS = [  # what Table I over splits compares; fidelity variants of the burner run
     "direct",
     "copy",
     *[burner_method(f, FIDELITY) for f in EVIDENCE["fidelities"]],
     "oracle",
+    *CREDIT_METHODS,
 ]
+PRIOR_NAMES = list(PRIORS)
+PRIOR_METHODS = [  # the prior-shift sweep: the consistent network and drive_model per prior
+    m for name in PRIOR_NAMES for m in (f"burner_consistent-{name}", f"drive_model-{name}")
+]
+
+
+FLEET_METHODS = [m for m in SPLIT_METHODS if m != burner_method("plant", FIDELITY)]
+
+
+def is_shared(method):
+    """Methods whose starts need no split: one run per pair, shared by every study."""
+    return method in ("oracle", "true_model", "burner_sim_only") or method.startswith("drive_model")
+
+
 FRACTION_METHODS = ["direct", "burner"]
 SEGMENTS = [f"segment{lam:g}" for lam in EVIDENCE["precision_lams"] if lam > 0]
 # Which part of a start costs iterations: each method beside its hybrids (diagnosis.py).
@@ -198,6 +360,8 @@ def study_split(study):
     """The split document of a study folder."""
     if study == "results":
         return SPLIT
+    if study == root_of(study):  # a fleet's own split
+        return split_document(root_config(study))
     m = re.fullmatch(r"results/evidence/split(\d+)_k(\d+)", study)
     if m is None:
         raise ValueError(f"not a study folder: {study!r}")
@@ -221,16 +385,18 @@ VALIDATION = validation("results")
 
 
 def run_file(study, method, system, task):
-    """A hot-started run; the oracle's runs are shared by every study (they need no split)."""
-    if method == "oracle":
-        study = "results"
+    """A hot-started run; the runs of methods that need no split (the oracle, the drive and
+    true models, the network of the simulated set alone) are shared by every study."""
+    if is_shared(method):
+        study = root_of(study)
     return f"{study}/hotstart/{method}/sys{system}/task{int(task):02d}.json"
 
 
 def validation_runs(method, study="results"):
     """Run files of a study's validation pairs, in split order: benchmark or one method."""
     if method == "benchmark":
-        return [f"results/benchmark/sys{s}/task{t:02d}.json" for s, t in validation(study)]
+        root = root_of(study)
+        return [f"{root}/benchmark/sys{s}/task{t:02d}.json" for s, t in validation(study)]
     return [run_file(study, method, s, t) for s, t in validation(study)]
 
 
@@ -243,30 +409,90 @@ def study_runs(study, methods):
 
 
 def prediction_pairs(wildcards):
-    """The pairs a predictions document covers: every pair for the oracle, else validation."""
-    if wildcards.method == "oracle":
-        return [[s, t] for s in SYSTEMS for t in task_numbers(config)]
+    """The pairs a predictions document covers: every pair for the methods without a split,
+    else the study's validation pairs."""
+    if is_shared(wildcards.method):
+        root = wildcard_root(wildcards)
+        return [[s, t] for s in root_systems(root) for t in task_numbers(config)]
     return [list(p) for p in validation(wildcards.study)]
+
+
+def drive_prior(method):
+    """The drive prior of a drive_model method: simulator/consistent, or a prior of the sweep."""
+    name = method.partition("-")[2]
+    return fidelity_simulator(f"consistent-{name}" if name else "consistent")["consistent"]
+
+
+def machine_delays(root="results"):
+    """The drive delays of a study root's machines (one compiled drive solver each)."""
+    return sorted({int(s["drive"]["delay_ticks"]) for s in root_config(root)["systems"]})
+
+
+def predict_extra(wildcards):
+    """Config parts only some methods' predictions use (empty for the others)."""
+    method = wildcards.method
+    sim = config["simulator"]
+    drive = {
+        "N": config["N"],
+        "dt": config["dt"],
+        "ocp_substeps": sim["ocp_substeps"],
+        "ticks_per_sample": config["simulation"]["ticks_per_sample"],
+        "model": config["model"],
+    }
+    if method.startswith("drive_model"):
+        return {**drive, "prior": drive_prior(method)}
+    if method == "true_model":
+        root = wildcard_root(wildcards)
+        return {
+            **drive,
+            "delays": machine_delays(root),
+            "machines": root_config(root)["systems"],
+        }
+    if method == "transfer":
+        return {
+            "N": config["N"],
+            "dt": config["dt"],
+            "model_substeps": config["ilc"]["model_substeps"],
+            "model": config["model"],
+        }
+    return {}
+
+
+def train_runs(study):
+    """Benchmark run files of a study's training pairs, in split order."""
+    return [
+        f"{root_of(study)}/benchmark/sys{d['system']}/task{int(d['task']):02d}.json"
+        for d in study_split(study)["train"]
+    ]
 
 
 def predict_inputs(wildcards):
     """What a method's predictions are made from."""
     study, method = wildcards.study, wildcards.method
+    root = root_of(study)
     if method == "direct":
         return {"model": f"{study}/models/forest.joblib"}
+    if method == "burner_sim_only":
+        return {
+            "model": f"{root}/models/network_consistent_sim_only.pt",
+            "burner": root_burner_runs(wildcards),
+        }
     if method.startswith("burner"):
         return {
             "model": f"{study}/models/network_{method_fidelity(method, FIDELITY)}.pt",
-            "burner": expand("results/burner/sys{system}.csv", system=SYSTEMS),
+            "burner": root_burner_runs(wildcards),
         }
+    if method.startswith("drive_model"):
+        return {"drive": [drive_solver(drive_prior(method)["delay_ticks"])]}
+    if method == "true_model":
+        return {"drive": [drive_solver(d) for d in machine_delays(root)]}
+    if method == "transfer":
+        return {"control": ILC_SOLVERS["control"], "train_runs": train_runs(study)}
     if method.startswith("segment"):
         return {
             "benchmark": validation_runs("benchmark", study),
         }
-    return {
-        "dataset": "results/benchmark/dataset.csv",
-        "theta_ref": "results/benchmark/theta_ref.npz",
-    }
+    return root_dataset(wildcards)
 
 
 def predict_code(wildcards):
@@ -278,6 +504,14 @@ def predict_code(wildcards):
         return library("study.predict", "learning.network", "learning.burner_data", "base.runtime")
     if method.startswith("segment"):
         return library("study.predict", "study.baselines", "study.runfile", "base.runtime")
+    if method.startswith("drive_model") or method == "true_model":
+        return library(
+            "study.predict", "study.baselines", "control.drive_ocp", "control.plant", "base.runtime"
+        )
+    if method == "transfer":
+        return library(
+            "study.predict", "study.baselines", "control.ocp", "study.runfile", "base.runtime"
+        )
     return library("study.predict", "learning.training", "study.baselines", "base.runtime")
 
 
@@ -294,16 +528,23 @@ UNTRAINED_SYSTEMS = [s for s in SYSTEMS if s not in config["split"]["train_syste
 
 def study_key(wildcards):
     """Split seed and training tasks per system of a study."""
-    if wildcards.study == "results":
-        return {"seed": int(config["split"]["seed"]), "k": DEFAULT_K}
+    if wildcards.study == root_of(wildcards.study):  # results/ or a fleet's own split
+        return {"seed": int(root_config(wildcards.study)["split"]["seed"]), "k": DEFAULT_K}
     m = re.fullmatch(r"results/evidence/split(\d+)_k(\d+)", wildcards.study)
     return {"seed": int(m[1]), "k": int(m[2])}
 
 
 def study_methods(wildcards):
     """The methods of a study's evidence table: all of Table I over splits at the default
-    fraction, the paper's two approaches at the others."""
+    fraction, the paper's two approaches at the others; a fleet's, those of the fleets."""
+    if root_of(wildcards.study) != "results":
+        return FLEET_METHODS
     return SPLIT_METHODS if study_key(wildcards)["k"] == DEFAULT_K else FRACTION_METHODS
+
+
+def study_paper(wildcards):
+    """Whether the paper's values stand beside a study's Table I (its own machines only)."""
+    return PAPER_FLEET and root_of(wildcards.study) == "results"
 
 
 def study_table_inputs(wildcards):
@@ -387,3 +628,16 @@ localrules:
     evidence_diagnosis,
     hybrid_table,
     evidence,
+    consistency,
+    rule_sensitivity,
+    burner_use,
+    credit_splits,
+    prior_shift,
+    fig_prior_shift,
+    fleets_summary,
+    credit_fleets,
+    fig_fleets,
+    evidence_credit,
+    evidence_priors,
+    evidence_fleets,
+    evidence_rules,

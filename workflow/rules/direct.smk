@@ -2,11 +2,11 @@ rule fleet:
     """The study's machines, as the workflow built them: drawn from the fleet's distribution or
     the hand-written systems."""
     output:
-        "results/fleet.yaml",
+        "{root}/fleet.yaml",
     log:
-        "results/logs/fleet.log",
+        "{root}/logs/fleet.log",
     benchmark:
-        "results/benchmarks/fleet.tsv"
+        "{root}/benchmarks/fleet.tsv"
     conda:
         STUDY_ENV
     threads: 1
@@ -15,7 +15,7 @@ rule fleet:
         runtime=2,
     params:
         code=library("base.runtime"),
-        fleet=fleet_document(config),
+        fleet=root_fleet_document,
     script:
         "../scripts/fleet.py"
 
@@ -44,8 +44,7 @@ rule split:
 rule train_forest:
     """The direct approach (Sec. IV-B): forest 1 (task, s -> p) and forest 2 (p -> theta_ref)."""
     input:
-        dataset="results/benchmark/dataset.csv",
-        theta_ref="results/benchmark/theta_ref.npz",
+        unpack(root_dataset),
     output:
         model="{study}/models/forest.joblib",
         info="{study}/models/forest.json",

@@ -24,7 +24,7 @@ rule study_table:
         methods=study_methods,
         key=study_key,
         fidelity=FIDELITY,
-        paper=PAPER_FLEET,
+        paper=study_paper,
     script:
         "../scripts/study_table.py"
 
@@ -126,7 +126,7 @@ rule fidelity_labels:
     input:
         **ILC_SOLVERS,
         label=solver("control_step", config["simulator"]["ocp_substeps"]),
-        drive=solver("drive_control_step", config["simulator"]["ocp_substeps"]),
+        drive=drive_solver(config["simulator"]["plant_extras"]["delay_ticks"]),
         rollouts=FIDELITY_ROLLOUTS,
     output:
         rows="results/evidence/fidelity_labels.csv",
@@ -280,10 +280,20 @@ rule evidence_fraction:
 
 
 rule evidence:
-    """Everything of the evidence: precision curve, splits, fidelity check, fraction curve."""
+    """Everything of the evidence: precision curve, splits, fidelity check, fraction curve, the
+    hybrid diagnosis, and who earns the saving (credit, priors, fleets, the rule)."""
     input:
         rules.evidence_precision.input,
         rules.evidence_splits.input,
         rules.evidence_fidelity.input,
         rules.evidence_fraction.input,
         rules.evidence_diagnosis.input,
+        "results/evidence/credit.md",
+        "results/evidence/consistency_summary.md",
+        "results/evidence/burner_use.md",
+        "results/evidence/prior_shift.md",
+        expand("results/evidence/prior_shift.{ext}", ext=["png", "pdf"]),
+        "results/evidence/fleets_summary.md",
+        "results/evidence/fleets_credit.md",
+        expand("results/evidence/fleets_intervals.{ext}", ext=["png", "pdf"]),
+        "results/evidence/rule_sensitivity.md",

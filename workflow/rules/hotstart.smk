@@ -10,7 +10,8 @@ rule predict:
     benchmark:
         "{study}/benchmarks/predict/{method}.tsv"
     wildcard_constraints:
-        method=r"direct|burner(_[a-z]+)?|mean|copy|oracle|segment[0-9.]+",
+        method=r"direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|mean|copy|oracle|segment[0-9.]+|transfer"
+        + r"|drive_model(-[a-z0-9_]+)?|true_model",
     conda:
         STUDY_ENV
     threads: 1
@@ -22,7 +23,8 @@ rule predict:
         split=study_params,
         pairs=prediction_pairs,
         tasks=config["tasks"],
-        systems=SYSTEMS,
+        systems=root_systems_param,
+        extra=predict_extra,
     script:
         "../scripts/predict.py"
 

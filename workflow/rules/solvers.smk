@@ -17,7 +17,6 @@ rule build_solver:
         code=library("control.model", "control.ocp", "control.drive_ocp", "control.codegen"),
         N=config["N"],
         dt=config["dt"],
-        delay_ticks=config["simulator"]["plant_extras"]["delay_ticks"],
         tps=config["simulation"]["ticks_per_sample"],
     script:
         "../scripts/build_solver.py"

@@ -20,6 +20,35 @@ $defs:
   ranges:
     type: object
     additionalProperties: {$ref: "#/$defs/range"}
+  positive_normal:
+    type: array
+    prefixItems: [{$ref: "#/$defs/positive"}, {$ref: "#/$defs/nonnegative"}]
+    minItems: 2
+    maxItems: 2
+    description: "[mean, standard deviation] of a normal prior of a positive quantity"
+  nonnegative_normal:
+    type: array
+    prefixItems: [{$ref: "#/$defs/nonnegative"}, {$ref: "#/$defs/nonnegative"}]
+    minItems: 2
+    maxItems: 2
+    description: "[mean, standard deviation] of a normal prior of a quantity >= 0"
+  friction_prior:
+    type: object
+    additionalProperties: false
+    required: [tau_c, f_c]
+    properties:
+      tau_c: {$ref: "#/$defs/nonnegative", description: "motor Coulomb friction [N m]"}
+      f_c: {$ref: "#/$defs/nonnegative", description: "slider Coulomb friction [N]"}
+  drive_priors:
+    type: object
+    additionalProperties: false
+    properties:
+      T_lag: {$ref: "#/$defs/positive_normal", description: "drive lag [s]: mean > 0, sd"}
+      delay_ticks: {type: integer, minimum: 0, maximum: 20,
+                    description: "the drive's delay in controller ticks"}
+      play: {$ref: "#/$defs/nonnegative_normal", description: "play [rad]: mean, sd"}
+      friction_mean: {$ref: "#/$defs/friction_prior"}
+      friction_std: {$ref: "#/$defs/friction_prior"}
   task:
     type: object
     additionalProperties: false
@@ -224,7 +253,7 @@ properties:
     type: object
     additionalProperties: false
     required: [samples, shards, seed, fidelity, ocp_substeps, relative_std, friction_mean,
-               friction_std, task_ranges, plant_extras, pid]
+               friction_std, task_ranges, plant_extras, consistent, pid]
     properties:
       samples: {type: integer, minimum: 1}
       shards: {type: integer, minimum: 1}
@@ -235,20 +264,8 @@ properties:
         type: object
         propertyNames: {enum: [l1, l2, m1, J1, m2, J2, m3, Jm, b_m, b_s, g, k_t]}
         additionalProperties: {$ref: "#/$defs/nonnegative"}
-      friction_mean:
-        type: object
-        additionalProperties: false
-        required: [tau_c, f_c]
-        properties:
-          tau_c: {$ref: "#/$defs/nonnegative"}
-          f_c: {$ref: "#/$defs/nonnegative"}
-      friction_std:
-        type: object
-        additionalProperties: false
-        required: [tau_c, f_c]
-        properties:
-          tau_c: {$ref: "#/$defs/nonnegative"}
-          f_c: {$ref: "#/$defs/nonnegative"}
+      friction_mean: {$ref: "#/$defs/friction_prior"}
+      friction_std: {$ref: "#/$defs/friction_prior"}
       task_ranges:
         type: object
         additionalProperties: false
@@ -262,14 +279,18 @@ properties:
         additionalProperties: false
         required: [T_lag, delay_ticks, play, stiffness, damping, cpr]
         properties:
-          T_lag: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
-                  description: "mean and standard deviation (s)"}
-          delay_ticks: {type: integer, minimum: 0}
-          play: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+          T_lag: {$ref: "#/$defs/positive_normal", description: "mean and standard deviation (s)"}
+          delay_ticks: {type: integer, minimum: 0, maximum: 20}
+          play: {$ref: "#/$defs/nonnegative_normal",
                  description: "mean and standard deviation (rad)"}
           stiffness: {$ref: "#/$defs/positive"}
           damping: {$ref: "#/$defs/nonnegative"}
           cpr: {type: integer, minimum: 4}
+      consistent:
+        allOf:
+          - {$ref: "#/$defs/drive_priors"}
+          - required: [T_lag, delay_ticks, play, friction_mean, friction_std]
+        description: "the consistent simulator's priors (and the drive_model start's means)"
       pid:
         type: object
         additionalProperties: false
@@ -309,7 +330,7 @@ properties:
     type: object
     additionalProperties: false
     required: [split_seeds, fidelities, precision_lams, fraction_tasks, fraction_splits,
-               fidelity_machines, level]
+               fidelity_machines, level, credit_methods, priors, fleets, rule_grid, bootstrap]
     properties:
       split_seeds:
         type: array
@@ -337,3 +358,44 @@ properties:
       fraction_splits: {type: integer, minimum: 1}
       fidelity_machines: {type: integer, minimum: 1}
       level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      credit_methods:
+        type: array
+        items: {enum: [transfer, drive_model, true_model, burner_sim_only]}
+        uniqueItems: true
+        description: "the baselines of the credit evidence, beside Table I over splits' methods"
+      priors:
+        type: object
+        propertyNames: {pattern: "^[a-z0-9_]+$"}
+        additionalProperties: {$ref: "#/$defs/drive_priors"}
+        description: "named changes of simulator/consistent: the prior-shift sweep"
+      fleets:
+        type: object
+        additionalProperties: false
+        required: [machines, train_systems, seeds]
+        properties:
+          machines: {type: integer, minimum: 2}
+          train_systems:
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 1
+            uniqueItems: true
+          seeds:
+            type: array
+            items: {type: integer, minimum: 0}
+            uniqueItems: true
+            description: "one generated fleet per seed (fleet, split, network and simulator)"
+      rule_grid:
+        type: object
+        additionalProperties: false
+        required: [nu_tolerance, cost_tolerance]
+        properties:
+          nu_tolerance: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+          cost_tolerance: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+      bootstrap:
+        type: object
+        additionalProperties: false
+        required: [samples, seed, level]
+        properties:
+          samples: {type: integer, minimum: 10}
+          seed: {type: integer, minimum: 0}
+          level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}

@@ -8,12 +8,15 @@ limit_threads(snakemake.threads)  # noqa: F821
 from hotstart.control.drive_ocp import DriveControlStep  # noqa: E402
 from hotstart.control.ocp import ControlStep, CorrectionStep, compile_solver  # noqa: E402
 
-STEPS = {"control_step": ControlStep, "correction_step": CorrectionStep,
-         "drive_control_step": DriveControlStep}
+STEPS = {"control_step": ControlStep, "correction_step": CorrectionStep}
 
 params = snakemake.params  # noqa: F821
 step = snakemake.wildcards.step  # noqa: F821
-structure = ({"delay_ticks": int(params.delay_ticks), "ticks_per_sample": int(params.tps)}
-             if step == "drive_control_step" else {})
-compile_solver(STEPS[step], snakemake.output[0], int(params.N), float(params.dt),  # noqa: F821
+if step.startswith("drive_control_step_d"):  # the drive's delay in ticks is in the name
+    kind = DriveControlStep
+    structure = {"delay_ticks": int(step.removeprefix("drive_control_step_d")),
+                 "ticks_per_sample": int(params.tps)}
+else:
+    kind, structure = STEPS[step], {}
+compile_solver(kind, snakemake.output[0], int(params.N), float(params.dt),  # noqa: F821
                int(snakemake.wildcards.substeps), **structure)  # noqa: F821

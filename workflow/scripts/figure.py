@@ -36,12 +36,17 @@ elif params.figure == "learning_curve":
     import pandas as pd
 
     fig = figures.learning_curve(pd.read_csv(inp.table))
-elif params.figure == "table1_intervals":
+elif params.figure in ("table1_intervals", "fleets"):
     import pandas as pd
 
     rows, summary = (pd.read_csv(path, dtype={"system": str, "fidelity": str}).fillna(
         {"fidelity": ""}) for path in (inp.rows, inp.summary))
-    fig = figures.table1_intervals(rows, summary)
+    fig = figures.table1_intervals(rows, summary,
+                                   "fleet" if params.figure == "fleets" else "split")
+elif params.figure == "prior_shift":
+    import pandas as pd
+
+    fig = figures.prior_shift(pd.read_csv(inp.table))
 elif params.figure in ("precision_curve", "training_fraction"):
     import pandas as pd
 

@@ -11,14 +11,16 @@ limit_threads(snakemake.threads)  # noqa: F821
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.study.pairs import make_plant, make_steps, pair_record, run_pair  # noqa: E402
-from hotstart.study.runfile import dumps, load, prediction_for  # noqa: E402
+from hotstart.study.runfile import dumps, load, prediction_alpha, prediction_for  # noqa: E402
 
 pc = snakemake.params.pair  # noqa: F821
 method = snakemake.wildcards.method  # noqa: F821
-init = prediction_for(load(snakemake.input.predictions), pc["system"], pc["task_number"])  # noqa: F821
+doc = load(snakemake.input.predictions)  # noqa: F821
+init = prediction_for(doc, pc["system"], pc["task_number"])
+alpha0 = prediction_alpha(doc, pc["system"], pc["task_number"])
 control, correction = make_steps(pc, snakemake.input.control, snakemake.input.correction)  # noqa: F821
 t0 = time.perf_counter()
-run = run_pair(pc, control, correction, init, make_plant(pc, snakemake.input.rollout))  # noqa: F821
+run = run_pair(pc, control, correction, init, make_plant(pc, snakemake.input.rollout), alpha0)  # noqa: F821
 print(f"ILC run: {time.perf_counter() - t0:.3f} s", file=sys.stderr)
 for solve in run.solves:
     if not solve["success"]:

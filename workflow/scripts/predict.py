@@ -51,6 +51,42 @@ elif method in ("mean", "copy", "oracle"):
                                    params.tasks)
     else:
         doc = predict.predict_mean(*converged_targets(table, refs, train), pairs)
+elif method.startswith("drive_model") or method == "true_model":
+    from hotstart.control.drive_ocp import DriveControlStep
+    from hotstart.control.model import ModelParams
+    from hotstart.control.plant import PlantParams
+
+    ex = params.extra
+    model = ModelParams.from_dict(ex["model"])
+    geometry = (model.l1, model.l2)  # the slider the rig measures: the encoder through P-hat
+
+    def drive_step(library: str, delay: int) -> DriveControlStep:
+        return DriveControlStep(int(ex["N"]), float(ex["dt"]), int(ex["ocp_substeps"]),
+                                library=library, delay_ticks=delay,
+                                ticks_per_sample=int(ex["ticks_per_sample"]))
+
+    if method == "true_model":
+        steps = {d: drive_step(lib, d) for d, lib in zip(ex["delays"], inp.drive, strict=True)}
+        machines = {int(m["id"]): PlantParams.from_config(m) for m in ex["machines"]}
+        doc = predict.predict_true_model(steps, machines, pairs, params.tasks, geometry)
+    else:
+        step = drive_step(inp.drive[0], int(ex["prior"]["delay_ticks"]))
+        doc = predict.predict_drive_model(step, method, model, ex["prior"], pairs, params.tasks,
+                                          geometry)
+elif method == "transfer":
+    from hotstart.control.model import ModelParams
+    from hotstart.control.ocp import ControlStep
+    from hotstart.study.runfile import load
+
+    ex = params.extra
+    step = ControlStep(int(ex["N"]), float(ex["dt"]), int(ex["model_substeps"]),
+                       library=inp.control)
+    runs = [load(path) for path in inp.train_runs]
+    if [(r["system"], r["task"]) for r in runs] != train:
+        raise ValueError("transfer predictions: the benchmark runs are not the training pairs")
+    donor_alpha = {(r["system"], r["task"]): np.asarray(r["alpha"][-1]) for r in runs}
+    doc = predict.predict_transfer(step, ModelParams.from_dict(ex["model"]), donor_alpha, train,
+                                   pairs, params.tasks)
 else:
     raise ValueError(f"unknown hot-start method {method!r}")
 write_atomic(snakemake.output[0], json.dumps(doc) + "\n")  # noqa: F821

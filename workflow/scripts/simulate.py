@@ -17,7 +17,7 @@ from hotstart.control.model import ModelParams  # noqa: E402
 from hotstart.control.ocp import ControlStep  # noqa: E402
 from hotstart.control.tasks import Task  # noqa: E402
 from hotstart.learning.burner import default_parameters  # noqa: E402
-from hotstart.learning.simulator import shard_indices, simulate_samples  # noqa: E402
+from hotstart.learning.simulator import priors, shard_indices, simulate_samples  # noqa: E402
 
 config = snakemake.params.config  # noqa: F821
 n, dt = int(config["N"]), float(config["dt"])
@@ -27,7 +27,7 @@ default_step = ControlStep(n, dt, int(config["ilc"]["model_substeps"]),
 if sim["fidelity"] == "consistent":  # labels on each machine's model with its drive
     label_step = DriveControlStep(
         n, dt, int(sim["ocp_substeps"]), library=snakemake.input.label,  # noqa: F821
-        delay_ticks=int(sim["plant_extras"]["delay_ticks"]),
+        delay_ticks=int(priors(sim)["delay_ticks"]),
         ticks_per_sample=int(config["simulation"]["ticks_per_sample"]))
 else:
     label_step = ControlStep(n, dt, int(sim["ocp_substeps"]), library=snakemake.input.label)  # noqa: F821

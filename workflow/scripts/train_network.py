@@ -34,7 +34,8 @@ metrics = {
     "holdout_loss": net.curves["holdout_loss"][-1],
     "holdout_loss_burner_shuffled": net.loss(holdout["burner"][shuffled], holdout["task"],
                                              holdout["p"], holdout["theta"]),
-    "real_train_loss": net.loss(real["burner"], real["task"], real["p"], real["theta"]),
+    "real_train_loss": net.loss(real["burner"], real["task"], real["p"], real["theta"])
+    if len(real["p"]) else None,
     "train_loss": net.curves["train_loss"][-1],
     "architecture": net.architecture,
     "burner_runs": burner_gap(load_burner_runs(dict(zip(params.systems, inp.burner, strict=True))),

@@ -7,6 +7,7 @@ folder (``control``, its ``__init__.py``); the library's own ``__init__.py`` is 
 from __future__ import annotations
 
 import ast
+import functools
 import os
 from pathlib import Path
 
@@ -68,6 +69,14 @@ def imports(folder: str | os.PathLike, name: str, *, lazy: bool = False) -> set[
     """Library modules (and their packages) that library module ``name`` imports: relative
     imports of any level and absolute ``hotstart.`` ones; at its top level only, or anywhere
     with ``lazy`` (imports inside functions too)."""
+    return set(_imports(str(Path(folder).resolve()), name, lazy,
+                        module_path(folder, name).stat().st_mtime_ns))
+
+
+@functools.cache
+def _imports(folder: str, name: str, lazy: bool, mtime: int) -> frozenset[str]:
+    """``imports`` of one version of a module (keyed by its mtime): a workflow computes the
+    closures of many rules, and a plan parses each module once."""
     path = module_path(folder, name)
     tree = ast.parse(path.read_text(), filename=str(path))
     if name == ROOT_INIT:
@@ -75,7 +84,7 @@ def imports(folder: str | os.PathLike, name: str, *, lazy: bool = False) -> set[
     else:
         parts = name.split(".")
         package = parts if path.name == "__init__.py" else parts[:-1]
-    return _resolve(folder, tree, package, str(path), lazy) - {name}
+    return frozenset(_resolve(folder, tree, package, str(path), lazy) - {name})
 
 
 def file_imports(path: str | os.PathLike, folder: str | os.PathLike, *,

@@ -111,16 +111,21 @@ class ILCRun:
 def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
             correction: CorrectionStep, settings: ILCSettings,
             init: tuple[np.ndarray, np.ndarray] | None = None,
-            rng: np.random.Generator | None = None) -> ILCRun:
+            rng: np.random.Generator | None = None,
+            alpha0: np.ndarray | None = None) -> ILCRun:
     """Run ``settings.iterations`` ILC iterations of ``task`` on ``plant``.
 
     ``init`` = (p, theta_ref) hot-starts iteration 1; without it iteration 1 is the benchmark
-    (control step on P-hat, alpha = 0). A solve that still fails after its retry ends the run:
-    its status is recorded and ``failed`` is set; the iterations done so far are kept.
+    (control step on P-hat, alpha = 0). ``alpha0``: the model correction the start was planned
+    with (zero by default); the first correction step starts from it and is pulled toward it,
+    as every later one is toward its predecessor. A solve that still fails after its retry ends
+    the run: its status is recorded and ``failed`` is set; the iterations done so far are kept.
     """
     n = control.n
     run = ILCRun()
-    alpha = np.zeros(n)
+    alpha = np.zeros(n) if alpha0 is None else np.array(alpha0, dtype=float)
+    if alpha.shape != (n,):
+        raise ValueError(f"alpha0 has shape {alpha.shape}, the task has {n} samples")
     warm = None
     if init is None:
         sol = control.solve(task, model, alpha)

@@ -68,9 +68,14 @@ def subsample(train: dict, n_real: int, keep: int, seed: int) -> dict:
 
 def real_training_pairs(pairs: list[tuple[int, int]], burners: dict[int, np.ndarray],
                         tasks: list[dict], table: pd.DataFrame, refs) -> dict[str, np.ndarray]:
-    """The real training pairs: their machine's burner run, task, converged p and theta_ref."""
+    """The real training pairs: their machine's burner run, task, converged p and theta_ref
+    (empty arrays of the right widths when there are none: the simulated set alone)."""
     from .training import converged_targets
 
+    if not pairs:
+        n = len(next(iter(burners.values())))
+        return {"burner": np.zeros((0, n)), "task": np.zeros((0, 3)), "p": np.zeros((0, 4)),
+                "theta": np.zeros((0, n))}
     p, theta = converged_targets(table, refs, pairs)
     return {"burner": np.array([burners[s] for s, _ in pairs]),
             "task": np.array([[tasks[t - 1][k] for k in ("x_min", "k_left", "k_right")]

@@ -6,9 +6,12 @@ rigs' known PID. Its input is its own burner run; its label is one control step 
 its own model, for a task drawn from the task ranges. The default (``approximate``) simulator has
 the approximate model's structure only, no drive lag or delay, no play, no quantization: the
 sim-to-real gap of the paper. ``plant`` fidelity adds those to the burner runs, drawn around
-configured means, but keeps the labels of the model without them; ``consistent`` has the same
-machines and burner runs, and labels from a control step on each machine's own model with its
-drive lag and delay (``drive_ocp``), constrained on the slider position the rig measures.
+configured means (``plant_extras``), but keeps the labels of the model without them;
+``consistent`` draws its machines from priors of its own (``simulator/consistent``: drive lag,
+delay, play, friction) and labels them with a control step on each machine's own model with its
+drive lag and delay (``drive_ocp``), constrained on the slider position the rig measures. A
+fidelity ``consistent-<name>`` is the consistent simulator with the priors of
+``evidence/priors/<name>`` (the prior-shift sweep).
 
 Sample i uses the stream SeedSequence([simulator.seed, i]), so the set does not depend on how
 it is sharded.
@@ -35,15 +38,38 @@ def shard_indices(samples: int, shards: int, shard: int) -> np.ndarray:
     return np.array_split(np.arange(samples), shards)[shard]
 
 
+def priors(sim: dict) -> dict:
+    """The drive, play and friction priors of the simulator's fidelity: the consistent
+    simulator's own (``consistent``), else ``plant_extras`` and the shared friction priors."""
+    if sim["fidelity"] == "consistent":
+        return sim["consistent"]
+    ex = sim["plant_extras"]
+    return {"T_lag": ex["T_lag"], "delay_ticks": ex["delay_ticks"], "play": ex["play"],
+            "friction_mean": sim["friction_mean"], "friction_std": sim["friction_std"]}
+
+
+def with_prior(sim: dict, fidelity: str, shifts: dict) -> dict:
+    """The simulator section of ``fidelity``: ``approximate``, ``plant``, ``consistent`` or
+    ``consistent-<name>``, the consistent simulator with the priors ``shifts[name]``."""
+    base, _, name = fidelity.partition("-")
+    out = {**sim, "fidelity": base}
+    if name:
+        if base != "consistent" or name not in shifts:
+            raise ValueError(f"unknown simulator fidelity {fidelity!r}")
+        out["consistent"] = {**sim["consistent"], **shifts[name]}
+    return out
+
+
 def draw_machine(sim: dict, nominal: ModelParams, rng: np.random.Generator) -> ModelParams:
     """A virtual machine's model: P-hat perturbed with normal noise, plus Coulomb friction."""
     values = nominal.to_dict()
     for key in PERTURBED:
         std = float(sim["relative_std"].get(key, 0.0))
         values[key] = nominal.to_dict()[key] * max(0.05, 1.0 + std * rng.standard_normal())
+    prior = priors(sim)
     for key in ("tau_c", "f_c"):
-        values[key] = max(0.0, sim["friction_mean"][key]
-                          + sim["friction_std"][key] * rng.standard_normal())
+        values[key] = max(0.0, prior["friction_mean"][key]
+                          + prior["friction_std"][key] * rng.standard_normal())
     return ModelParams(**values)
 
 
@@ -63,13 +89,13 @@ def virtual_plant(sim: dict, model: ModelParams, rng: np.random.Generator, tick:
                        Kp=float(pid["Kp"]), Ki=float(pid["Ki"]), Kd=float(pid["Kd"]), cpr=0)
     if sim["fidelity"] == "approximate":
         return base
-    ex = sim["plant_extras"]
+    ex, prior = sim["plant_extras"], priors(sim)
     h = tick / substeps
     return dataclasses.replace(
         base,
-        T_lag=max(3 * h, ex["T_lag"][0] + ex["T_lag"][1] * rng.standard_normal()),
-        delay_ticks=int(ex["delay_ticks"]),
-        play=max(0.0, ex["play"][0] + ex["play"][1] * rng.standard_normal()),
+        T_lag=max(3 * h, prior["T_lag"][0] + prior["T_lag"][1] * rng.standard_normal()),
+        delay_ticks=int(prior["delay_ticks"]),
+        play=max(0.0, prior["play"][0] + prior["play"][1] * rng.standard_normal()),
         k_play=float(ex["stiffness"]), c_play=float(ex["damping"]), cpr=int(ex["cpr"]),
     )
 
@@ -89,7 +115,7 @@ def rollout_structures(config: dict) -> list[Structure]:
     substeps = int(config["simulation"]["substeps_per_tick"])
     if sim["fidelity"] == "approximate":
         return [Structure(0, 1, False, False, False)]
-    return [Structure(int(sim["plant_extras"]["delay_ticks"]), substeps, True, True,
+    return [Structure(int(priors(sim)["delay_ticks"]), substeps, True, True,
                       int(sim["plant_extras"]["cpr"]) > 0)]
 
 
@@ -141,6 +167,9 @@ def simulate_samples(config: dict, indices: np.ndarray, label_step: ControlStep 
     return arrays
 
 
+SIM_ONLY = "burner_sim_only"  # the consistent network trained on the simulated set alone
+
+
 def burner_method(fidelity: str, default: str) -> str:
     """The hot-start method of the burner-run approach with a simulator of ``fidelity``:
     ``burner`` at the study's default fidelity, else ``burner_<fidelity>``."""
@@ -148,5 +177,7 @@ def burner_method(fidelity: str, default: str) -> str:
 
 
 def method_fidelity(method: str, default: str) -> str:
-    """Inverse of ``burner_method``."""
+    """Inverse of ``burner_method``; ``burner_sim_only``: ``consistent_sim_only``."""
+    if method == SIM_ONLY:
+        return "consistent_sim_only"
     return default if method == "burner" else method.removeprefix("burner_")

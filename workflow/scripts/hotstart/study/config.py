@@ -80,7 +80,30 @@ def check_config(config: dict) -> None:
     if int(config["simulator"]["shards"]) > int(config["simulator"]["samples"]):
         raise ConfigError("config key 'simulator/shards': more shards than samples")
     check_integration_steps(config)
+    check_priors(config)
     check_evidence(config)
+
+
+def check_priors(config: dict) -> None:
+    """The simulator's drive priors (plant_extras, consistent, each of evidence/priors) fit the
+    virtual machines' RK4 step and the drive solver's substeps: a lag mean below the floor of the
+    draws (3 RK4 steps) would be clipped silently, and a delay of part of a sample needs a
+    drive input per controller tick."""
+    sim, simulation = config["simulator"], config["simulation"]
+    tps = int(simulation["ticks_per_sample"])
+    h = float(config["dt"]) / tps / int(simulation["substeps_per_tick"])
+    entries = [("simulator/plant_extras", sim["plant_extras"]),
+               ("simulator/consistent", sim["consistent"]),
+               *((f"evidence/priors/{name}", {**sim["consistent"], **shift})
+                 for name, shift in config["evidence"]["priors"].items())]
+    for key, prior in entries:
+        if float(prior["T_lag"][0]) < 3 * h:
+            raise ConfigError(f"config key '{key}/T_lag': mean {prior['T_lag'][0]} s is below "
+                              f"the floor of the draws, 3 RK4 steps of {h:g} s")
+        delay = int(prior["delay_ticks"])
+        if delay % tps and int(sim["ocp_substeps"]) % tps:
+            raise ConfigError(f"config key '{key}/delay_ticks': a delay of {delay} ticks needs "
+                              f"simulator/ocp_substeps to be a multiple of {tps}")
 
 
 def check_evidence(config: dict) -> None:
@@ -94,6 +117,14 @@ def check_evidence(config: dict) -> None:
         if int(k) >= n_tasks:
             raise ConfigError(f"config key 'evidence/fraction_tasks/{i}': {k} training tasks per "
                               f"system leave no validation task of the {n_tasks}")
+    fleets = ev["fleets"]
+    for i, system in enumerate(fleets["train_systems"]):
+        if int(system) > int(fleets["machines"]):
+            raise ConfigError(f"config key 'evidence/fleets/train_systems/{i}': system {system} "
+                              f"is not among the fleets' {fleets['machines']} machines")
+    if len(fleets["train_systems"]) >= int(fleets["machines"]):
+        raise ConfigError("config key 'evidence/fleets/train_systems': no machine of the fleets "
+                          "is left to hold out")
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")

@@ -8,6 +8,12 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+METHOD_NAMES = {"direct": "Direct", "burner": "Burner-run", "copy": "Copy (baseline)",
+                "oracle": "Oracle (reference)", "mean": "Mean (baseline)",
+                "transfer": "Transfer (baseline)", "drive_model": "Drive model (baseline)",
+                "true_model": "True model (reference)"}
+FIDELITY_NAMES = {"consistent_sim_only": "consistent, simulated set only"}
+
 
 def t_interval(values, level: float = 0.95) -> tuple[float, float, float, float]:
     """(mean, standard deviation, low, high): Student-t interval of the mean over splits.
@@ -51,8 +57,7 @@ def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
     from .table1 import shown_systems
 
     all_systems, systems = list(systems), shown_systems(systems)
-    names = {"direct": "Direct", "burner": "Burner-run", "copy": "Copy (baseline)",
-             "oracle": "Oracle (ceiling)", "mean": "Mean (baseline)"}
+    names = METHOD_NAMES
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
     head = ["method (fidelity): metric",
             *[f"Sys. {s}" if s.isdigit() else s.capitalize() for s in systems], "splits"]
@@ -69,7 +74,8 @@ def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
             paper = "" if np.isnan(r["paper"]) else f" ({r['paper']:.0f})"
             ci = "" if np.isnan(r["ci_low"]) else f" [{r['ci_low']:.0f}, {r['ci_high']:.0f}]"
             cells.append(f"{r['mean']:.0f}{ci}{paper}")
-        fid = f" ({fidelity})" if isinstance(fidelity, str) and fidelity else ""
+        fid = (f" ({FIDELITY_NAMES.get(fidelity, fidelity)})"
+               if isinstance(fidelity, str) and fidelity else "")
         n = int(block["n_splits"].max())
         lines.append(f"| {names.get(method, method)}{fid}: {labels[metric]} | "
                      + " | ".join(cells) + f" | {n} |")

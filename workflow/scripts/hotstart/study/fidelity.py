@@ -1,7 +1,8 @@
 """Do a simulator's labels agree with its own machines? The label check of the three fidelities.
 
 For virtual machines drawn as the simulated set draws them (fidelity ``plant``: the drive lag and
-delay, play and encoder of the real machines), each label kind is applied once in its machine's
+delay, play and encoder of the real machines), from streams of their own (``[seed, i, 1]``, which
+no simulated sample uses), each label kind is applied once in its machine's
 closed loop (first-iteration max nu, Eq. 8) and used as the hot start of an ILC run on that
 machine, next to an ILC run from the benchmark initialization:
 
@@ -61,7 +62,9 @@ def check_labels(config: dict, machines: int, label: ControlStep, drive: DriveCo
 
     rows = []
     for i in range(machines):
-        rng = np.random.default_rng(np.random.SeedSequence([int(sim["seed"]), i]))
+        # Streams no simulated set draws from (sample i uses [seed, i]), so that the checked
+        # machines are not training samples of the networks.
+        rng = np.random.default_rng(np.random.SeedSequence([int(sim["seed"]), i, 1]))
         model = draw_machine(sim, nominal, rng)
         task = draw_task(sim, rng)
         machine = virtual_plant(sim, model, rng, tick, substeps)

@@ -259,18 +259,23 @@ def learning_curve(table) -> plt.Figure:
 
 
 METHOD_NAMES = {"direct": "direct", "burner": "burner-run", "copy": "copy (baseline)",
-                "mean": "mean (baseline)", "oracle": "oracle (ceiling)"}
+                "mean": "mean (baseline)", "oracle": "oracle (reference)",
+                "transfer": "transfer (baseline)", "drive_model": "drive model (baseline)",
+                "true_model": "true model (reference)"}
+FIDELITY_LABELS = {"consistent_sim_only": "consistent, simulated set only"}
 
 
 def method_label(method: str, fidelity: str = "") -> str:
     """A method's name in figures, with the simulator fidelity of a burner-run variant."""
-    base = METHOD_NAMES.get(method.split("_")[0], method)
-    return f"{base}, {fidelity}" if method.startswith("burner") and fidelity else base
+    base = METHOD_NAMES.get(method, METHOD_NAMES.get(method.split("_")[0], method))
+    if method.startswith("burner") and fidelity:
+        return f"{base}, {FIDELITY_LABELS.get(fidelity, fidelity)}"
+    return base
 
 
-def table1_intervals(rows, summary) -> plt.Figure:
-    """Each Table I cell over the splits: the split values, the mean and its 95% interval, and
-    the paper's value."""
+def table1_intervals(rows, summary, unit: str = "split") -> plt.Figure:
+    """Each Table I cell over the splits (or fleets): the values of each, the mean and its 95%
+    interval, and the paper's value."""
     metrics = [("iterations_saved", "iterations saved [%]"),
                ("initial_motion", "initial-motion improvement [%]")]
     from .table1 import shown_systems
@@ -307,7 +312,7 @@ def table1_intervals(rows, summary) -> plt.Figure:
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=7, ncol=len(systems) + 1, loc="lower left")
     star = ", the paper's value (star)" if summary["paper"].notna().any() else ""
-    axes[0, 0].set_title("Table I over splits: split values (dots), mean and Student-t 95% "
+    axes[0, 0].set_title(f"Table I over {unit}s: {unit} values (dots), mean and Student-t 95% "
                          f"interval (bars){star}")
     fig.tight_layout()
     return fig
@@ -356,5 +361,33 @@ def training_fraction(table) -> plt.Figure:
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=6.5)
     fig.suptitle("How much training data? Mean over splits and Student-t 95% interval")
+    fig.tight_layout()
+    return fig
+
+
+def prior_shift(table) -> plt.Figure:
+    """Iterations saved and initial motion (pooled) of the consistent network and of the
+    drive_model start for each drive prior, with the default's interval over the splits."""
+    metrics = [("iterations_saved", "iterations saved [%]"),
+               ("initial_motion", "initial-motion improvement [%]")]
+    settings = list(dict.fromkeys(table["setting"]))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    for ax, (metric, ylabel) in zip(axes, metrics, strict=True):
+        for k, (start, marker) in enumerate((("network", "o"), ("drive_model", "s"))):
+            block = table[(table.metric == metric) & (table.start == start)].set_index("setting")
+            x = np.arange(len(settings)) + (k - 0.5) * 0.2
+            ax.plot(x, block.loc[settings, "value_pooled"], marker, color=f"C{k}",
+                    label="consistent network" if start == "network" else "drive_model start")
+            default = block[block["default"]].iloc[0]
+            ax.axhspan(default["splits_ci_low_pooled"], default["splits_ci_high_pooled"],
+                       color=f"C{k}", alpha=0.15,
+                       label=f"default, 95% interval over splits ({start})")
+        ax.axhline(0, color="0.3", lw=0.8)
+        ax.set_xticks(range(len(settings)))
+        ax.set_xticklabels(settings, rotation=20, ha="right", fontsize=8)
+        ax.set_ylabel(ylabel)
+    axes[0].legend(fontsize=7, loc="lower left")
+    fig.suptitle("Priors that can be wrong: each drive prior of the consistent simulator "
+                 "(pooled, default split)", fontsize=10)
     fig.tight_layout()
     return fig

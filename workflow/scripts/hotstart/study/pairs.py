@@ -83,15 +83,16 @@ def make_steps(pc: dict, control_library: str | None = None,
 
 def run_pair(pc: dict, control: ControlStep, correction: CorrectionStep,
              init: tuple[np.ndarray, np.ndarray] | None = None,
-             plant: Plant | None = None) -> ILCRun:
-    """The ILC run of one pair: the benchmark, or hot-started from ``init`` = (p, theta_ref).
+             plant: Plant | None = None, alpha0: np.ndarray | None = None) -> ILCRun:
+    """The ILC run of one pair: the benchmark, or hot-started from ``init`` = (p, theta_ref)
+    (and ``alpha0``, the model correction that start was planned with).
 
     ``plant``: the pair's machine (e.g. with a compiled rollout); built from ``pc`` if omitted.
     """
     rng = np.random.default_rng(np.random.SeedSequence(pair_seed(pc)))
     return run_ilc(Task.from_dict(pc["task"]), ModelParams.from_dict(pc["model"]),
                    plant or make_plant(pc), control, correction,
-                   ILCSettings.from_config(pc["ilc"]), init, rng)
+                   ILCSettings.from_config(pc["ilc"]), init, rng, alpha0)
 
 
 def converged_at(run: ILCRun, settings: ILCSettings) -> int | None:

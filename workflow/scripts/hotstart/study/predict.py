@@ -10,7 +10,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..control.tasks import Task
+
 if TYPE_CHECKING:
+    from ..control.drive_ocp import DriveControlStep
+    from ..control.model import ModelParams
+    from ..control.ocp import ControlStep
+    from ..control.plant import PlantParams
     from ..learning.forest import DirectModel
     from ..learning.network import TrainedNetwork
 
@@ -97,3 +103,58 @@ def predict_segment(method: str, first: tuple[np.ndarray, np.ndarray],
 
     p, theta = segment_start(first, last, lam)
     return _document(method, pairs, p, theta)
+
+
+def predict_drive_model(step: DriveControlStep, method: str, model: ModelParams, prior: dict,
+                        pairs: list[tuple[int, int]], tasks: list[dict],
+                        geometry: tuple[float, float]) -> dict:
+    """The ``drive_model`` start of every pair: one drive-aware control step per task on P-hat
+    with the prior means; each entry names the prior it was planned with."""
+    from .baselines import drive_start, prior_machine
+
+    machine = prior_machine(model, prior)
+    by_task = {t: drive_start(step, Task.from_dict(tasks[t - 1]), machine, geometry)
+               for t in sorted({t for _, t in pairs})}
+    doc = _document(method, pairs, np.array([by_task[t].p for _, t in pairs]),
+                    np.array([by_task[t].theta_ref for _, t in pairs]))
+    used = {"T_lag": machine.T_lag, "delay_ticks": machine.delay_ticks,
+            "tau_c": machine.model.tau_c, "f_c": machine.model.f_c}
+    for entry in doc["pairs"]:
+        entry["prior"] = used
+    return doc
+
+
+def predict_true_model(steps: dict[int, DriveControlStep], machines: dict[int, PlantParams],
+                       pairs: list[tuple[int, int]], tasks: list[dict],
+                       geometry: tuple[float, float]) -> dict:
+    """The ``true_model`` reference of every pair: the drive-aware control step on the pair's
+    machine itself (``steps`` by drive delay); each entry names the machine's drive."""
+    from .baselines import drive_start
+
+    sols = [drive_start(steps[machines[s].delay_ticks], Task.from_dict(tasks[t - 1]),
+                        machines[s], geometry) for s, t in pairs]
+    doc = _document("true_model", pairs, np.array([s.p for s in sols]),
+                    np.array([s.theta_ref for s in sols]))
+    for entry, (s, _) in zip(doc["pairs"], pairs, strict=True):
+        m = machines[s]
+        entry["machine"] = {"system": int(s), "T_lag": m.T_lag, "delay_ticks": m.delay_ticks,
+                            "k_t": m.model.k_t, "tau_c": m.model.tau_c, "f_c": m.model.f_c}
+    return doc
+
+
+def predict_transfer(step: ControlStep, model: ModelParams, donor_alpha: dict, train,
+                     pairs: list[tuple[int, int]], tasks: list[dict]) -> dict:
+    """The ``transfer`` start of every validation pair: the control step on P-hat for its task
+    with the converged alpha of its copy donor (``donor_alpha`` by training pair); each entry
+    holds that alpha, which the ILC goes on from, and names its donor."""
+    from .baselines import copy_donor, transfer_start
+
+    donors = [copy_donor(pair, train, tasks) for pair in pairs]
+    sols = [transfer_start(step, Task.from_dict(tasks[t - 1]), model, donor_alpha[d])
+            for (_, t), d in zip(pairs, donors, strict=True)]
+    doc = _document("transfer", pairs, np.array([s.p for s in sols]),
+                    np.array([s.theta_ref for s in sols]))
+    for entry, (s, t) in zip(doc["pairs"], donors, strict=True):
+        entry["donor"] = {"system": int(s), "task": int(t)}
+        entry["alpha"] = [float(v) for v in donor_alpha[(s, t)]]
+    return doc

@@ -71,10 +71,22 @@ def initial_motion(record: dict) -> float:
     return float(np.linalg.norm(np.asarray(xs[0]) - np.asarray(xs[-1])))
 
 
-def prediction_for(document: dict, system: int, task: int) -> tuple[np.ndarray, np.ndarray]:
-    """(p, theta_ref) of one pair; KeyError naming it if the document has none."""
+def prediction_entry(document: dict, system: int, task: int) -> dict:
+    """The entry of one pair in a predictions document; KeyError naming it if there is none."""
     for entry in document["pairs"]:
         if entry["system"] == system and entry["task"] == task:
-            return np.asarray(entry["p"]), np.asarray(entry["theta_ref"])
+            return entry
     raise KeyError(f"{document['method']} predictions: no pair system {system} task {task:02d} "
                    "(is it a validation pair?)")
+
+
+def prediction_for(document: dict, system: int, task: int) -> tuple[np.ndarray, np.ndarray]:
+    """(p, theta_ref) of one pair; KeyError naming it if the document has none."""
+    entry = prediction_entry(document, system, task)
+    return np.asarray(entry["p"]), np.asarray(entry["theta_ref"])
+
+
+def prediction_alpha(document: dict, system: int, task: int) -> np.ndarray | None:
+    """The model correction a pair's start was planned with (``transfer``), else None."""
+    alpha = prediction_entry(document, system, task).get("alpha")
+    return None if alpha is None else np.asarray(alpha, dtype=float)
