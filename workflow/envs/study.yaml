@@ -9,6 +9,7 @@ dependencies:
       - snakemake==9.27.1
       - snakemake-executor-plugin-slurm==2.8.0
       - snakemake-executor-plugin-slurm-jobstep==0.6.1
+      - snakemake-executor-plugin-cluster-generic==1.0.9
       - casadi==3.8.2
       - numpy==2.4.6
       - scipy==1.17.1
