@@ -7,6 +7,7 @@ from hotstart.base.runtime import limit_threads, redirect_log
 
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
+started = time.time()  # the job's wall-clock start, logged at its end
 
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
@@ -24,3 +25,4 @@ for solve in run.solves:
     if not solve["success"]:
         print(f"solve failed: {solve}", file=sys.stderr)
 write_atomic(snakemake.output[0], dumps(pair_record(pc, run, method=method)))  # noqa: F821
+print(f"job: start {started:.3f} end {time.time():.3f} (Unix s)", file=sys.stderr)  # when it ran
