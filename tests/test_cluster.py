@@ -1,14 +1,24 @@
 """The study on a real single-node SLURM cluster started on this machine (tests/cluster/slurm.sh).
 
-The smoke study runs through workflow/profiles/slurm (Snakemake's SLURM executor plugin): its run
-files must equal the local run's byte for byte, its jobs must really have been SLURM jobs, and a
-broken input must fail the run in bounded time, naming the failed job's log. Every call is bounded
-in time; a cluster that does not start fails the tests (it does not skip them).
+The smoke study runs through both SLURM profiles: workflow/profiles/slurm (Snakemake's SLURM
+executor plugin) and workflow/profiles/slurm-batched (the cluster-generic plugin with sbatch, whose
+group jobs run their members side by side). Each run's files must equal the local run's byte for
+byte, its jobs must really have been SLURM jobs, and a broken input must fail the run in bounded
+time, naming the failed job's log. For the batched profile also: a group's members overlap in
+time and a group job takes less than the sum of its members' times; a job killed with scancel
+fails the run, and a rerun finishes it with the same results. Every call is bounded in time; a
+cluster that does not start fails the tests (it does not skip them).
 """
 
+from __future__ import annotations
+
+import csv
+import re
 import shutil
 import subprocess
+import threading
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
@@ -17,6 +27,10 @@ from conftest import ROOT, copy_workflow
 
 SCRIPT = ROOT / "tests" / "cluster" / "slurm.sh"
 PROFILE = ["--workflow-profile", "workflow/profiles/slurm"]
+BATCHED = ["--workflow-profile", "workflow/profiles/slurm-batched"]
+SMOKE = ["--configfile", "config/smoke.yaml"]
+ILC_LOG = re.compile(r"results/logs/(?:benchmark|hotstart)_ilc/\S+\.log")
+JOB_SPAN = re.compile(r"^job: start (\d+\.\d+) end (\d+\.\d+) \(Unix s\)$", re.M)
 
 
 def bounded(cmd: list[str], cwd: Path, seconds: float) -> subprocess.CompletedProcess:
@@ -24,6 +38,53 @@ def bounded(cmd: list[str], cwd: Path, seconds: float) -> subprocess.CompletedPr
     (SIGINT to Snakemake cancels them; KILL 60 s later if it does not exit)."""
     return subprocess.run(["timeout", "--foreground", "-s", "INT", "-k", "60", str(seconds), *cmd],
                           cwd=cwd, capture_output=True, text=True)
+
+
+def squeue() -> list[tuple[str, str, str]]:
+    """(job id, state, name) of every job in the queue."""
+    out = subprocess.run(["squeue", "-h", "-o", "%i|%T|%j"], capture_output=True, text=True,
+                         timeout=20)
+    return [tuple(line.split("|", 2)) for line in out.stdout.splitlines() if line.count("|") == 2]
+
+
+@dataclass
+class QueueWatch:
+    """What squeue shows, sampled every half second while a run goes on (a thread)."""
+
+    seen: dict[str, set[str]] = field(default_factory=dict)  # job id -> states seen
+    _stop: threading.Event = field(default_factory=threading.Event)
+
+    def __enter__(self) -> QueueWatch:
+        self._thread = threading.Thread(target=self._watch, daemon=True)
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        self._thread.join(timeout=30)
+
+    def _watch(self) -> None:
+        while not self._stop.wait(0.5):
+            for jobid, state, _ in squeue():
+                self.seen.setdefault(jobid, set()).add(state)
+
+
+def external_ids(log: str) -> list[str]:
+    """The SLURM job ids Snakemake submitted, from its log (either plugin)."""
+    return re.findall(r"with (?:SLURM jobid|external jobid '?)(\d+)", log)
+
+
+def run_files(root: Path) -> list[Path]:
+    return sorted(p.relative_to(root) for p in (root / "results").glob("**/*.json")
+                  if "/hotstart/" in str(p) or "/benchmark/" in str(p))
+
+
+def assert_equals_local(root: Path, smoke: Path) -> None:
+    runs = run_files(root)
+    assert len(runs) == 12 + 8 * 5  # every benchmark and hot-started run of `all`
+    for rel in runs:
+        assert (root / rel).read_bytes() == (smoke / rel).read_bytes(), rel
+    assert (root / "results/table1.csv").read_bytes() == (smoke / "results/table1.csv").read_bytes()
 
 
 @pytest.fixture(scope="module")
@@ -38,11 +99,13 @@ def cluster():
     subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, timeout=120)
 
 
+# --- workflow/profiles/slurm: Snakemake's SLURM executor plugin -----------------------------------
+
 @pytest.fixture(scope="module")
 def slurm_study(cluster, smoke, tmp_path_factory):
     root = copy_workflow(tmp_path_factory.mktemp("slurm"))
     t0 = time.perf_counter()
-    out = bounded(["snakemake", *PROFILE, "all", "--configfile", "config/smoke.yaml"], root, 900)
+    out = bounded(["snakemake", *PROFILE, "all", *SMOKE], root, 900)
     elapsed = time.perf_counter() - t0
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     return root, out.stdout + out.stderr, elapsed
@@ -50,12 +113,7 @@ def slurm_study(cluster, smoke, tmp_path_factory):
 
 def test_the_smoke_study_on_slurm_equals_the_local_run(slurm_study, smoke):
     root, log, elapsed = slurm_study
-    runs = sorted(p.relative_to(root) for p in (root / "results").glob("**/*.json")
-                  if "/hotstart/" in str(p) or "/benchmark/" in str(p))
-    assert len(runs) == 12 + 8 * 5  # every benchmark and hot-started run of `all`
-    for rel in runs:
-        assert (root / rel).read_bytes() == (smoke / rel).read_bytes(), rel
-    assert (root / "results/table1.csv").read_bytes() == (smoke / "results/table1.csv").read_bytes()
+    assert_equals_local(root, smoke)
     submitted = log.count("with SLURM jobid")
     assert submitted >= 5, log[-3000:]  # the jobs really went through SLURM
     print(f"smoke study on SLURM: {elapsed:.0f} s, {submitted} SLURM jobs")
@@ -63,15 +121,142 @@ def test_the_smoke_study_on_slurm_equals_the_local_run(slurm_study, smoke):
 
 def test_a_broken_input_fails_the_run_in_bounded_time_naming_the_log(slurm_study):
     root, _, _ = slurm_study
+    broken_input_fails(root, PROFILE)
+
+
+def broken_input_fails(root: Path, profile: list[str]) -> None:
+    """A corrupted compiled solver fails its ILC job, and the run, naming the job's log."""
     solver = root / "results" / "solvers" / "control_step_rk1.so"
     solver.write_bytes(b"not a shared library")
     target = "results/benchmark/sys1/task01.json"
     t0 = time.perf_counter()
-    out = bounded(["snakemake", *PROFILE, target, "--force", "--configfile", "config/smoke.yaml"],
-                  root, 300)
+    out = bounded(["snakemake", *profile, target, "--force", *SMOKE], root, 300)
     elapsed = time.perf_counter() - t0
     text = out.stdout + out.stderr
     assert out.returncode not in (0, 124), text[-3000:]  # failed, and not by the time limit
     assert elapsed < 240, elapsed
     assert "results/logs/benchmark_ilc/sys1_task01.log" in text, text[-3000:]
     shutil.rmtree(root / ".snakemake" / "locks", ignore_errors=True)
+
+
+# --- workflow/profiles/slurm-batched: the cluster-generic plugin with sbatch ----------------------
+
+@pytest.fixture(scope="module")
+def batched_study(cluster, smoke, tmp_path_factory):
+    root = copy_workflow(tmp_path_factory.mktemp("batched"))
+    t0 = time.perf_counter()
+    with QueueWatch() as watch:
+        out = bounded(["snakemake", *BATCHED, "all", *SMOKE], root, 600)
+    elapsed = time.perf_counter() - t0
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    return root, out.stdout + out.stderr, elapsed, watch.seen
+
+
+@dataclass
+class GroupJob:
+    """A SLURM job of the batched profile, from its log under results/logs/slurm/."""
+
+    jobid: str
+    wall: float  # s, the job script's end minus its start
+    members: list[str]  # the logs of the ILC jobs it ran
+
+    @classmethod
+    def read(cls, path: Path) -> GroupJob:
+        text = path.read_text()
+        start = re.search(r"^jobscript\.sh: SLURM job (\d+) .* start (\d+\.\d+)$", text, re.M)
+        end = re.search(r"^jobscript\.sh: SLURM job \d+ end (\d+\.\d+) exit 0$", text, re.M)
+        assert start and end, text[-2000:]
+        members = sorted(set(ILC_LOG.findall(text)))
+        return cls(start[1], float(end[1]) - float(start[2]), members)
+
+
+def member_span(root: Path, log: str) -> tuple[float, float]:
+    """An ILC job's start and end, as it logs them (Unix s, to the millisecond)."""
+    m = JOB_SPAN.search((root / log).read_text())
+    assert m, log
+    return float(m[1]), float(m[2])
+
+
+def member_seconds(root: Path, log: str) -> float:
+    """An ILC job's wall time from its benchmark file (Snakemake's measurement, column s)."""
+    rule, stem = Path(log).parent.name, Path(log).stem
+    with open(root / "results" / "benchmarks" / rule / f"{stem}.tsv") as fh:
+        return float(next(csv.DictReader(fh, delimiter="\t"))["s"])
+
+
+def test_the_smoke_study_through_the_batched_profile_equals_the_local_run(batched_study, smoke):
+    root, log, elapsed, seen = batched_study
+    assert_equals_local(root, smoke)
+    ids = external_ids(log)
+    assert len(ids) >= 5 and len(set(ids)) == len(ids), log[-3000:]  # real SLURM jobs
+    assert set(seen) <= set(ids), (seen, ids)  # squeue showed only this run's jobs...
+    assert len(set(seen) & set(ids)) >= len(ids) // 2, (seen, ids)  # ... and most of them
+    logs = {GroupJob.read(p).jobid for p in (root / "results" / "logs" / "slurm").glob("*.log")}
+    assert logs == set(ids)  # each SLURM job logged under results/logs/slurm, with its id
+    print(f"smoke study, batched profile: {elapsed:.0f} s, {len(ids)} SLURM jobs "
+          f"({len(seen)} seen in squeue)")
+
+
+def test_a_group_jobs_members_run_side_by_side(batched_study):
+    root, _, _, _ = batched_study
+    groups = [g for g in map(GroupJob.read, (root / "results" / "logs" / "slurm").glob("*.log"))
+              if len(g.members) > 1]
+    assert sum(len(g.members) for g in groups) == 12 + 8 * 5, groups  # every ILC job, grouped
+    for group in groups:
+        spans = sorted(member_span(root, m) for m in group.members)
+        overlaps = sum(b[0] < a[1] for a, b in zip(spans, spans[1:], strict=False))
+        busy = max(end for _, end in spans) - spans[0][0]  # first member's start to last's end
+        total = sum(member_seconds(root, m) for m in group.members)
+        print(f"group job {group.jobid}: {len(group.members)} members, {overlaps} overlaps; "
+              f"wall {group.wall:.1f} s, members {busy:.1f} s, members' sum {total:.1f} s")
+        assert overlaps >= 1, (group, spans)
+        assert busy < total, (group, busy, total)
+        # The job's own Snakemake start and end (about 3 s) outweigh a dozen short members
+        # (0.5 s each when the machine is quiet), not twenty.
+        if len(group.members) >= 16:
+            assert group.wall < total, (group, total)
+
+
+def test_a_job_killed_with_scancel_fails_the_run_and_a_rerun_finishes_it(batched_study, smoke):
+    root, _, _, _ = batched_study
+    # The hot-start runs as targets: Snakemake rebuilds a missing file it is asked for, not one
+    # whose consumers (Table I) are up to date.
+    targets = [str(p) for p in run_files(root) if "/hotstart/" in str(p)]
+    cmd = ["timeout", "--foreground", "-s", "INT", "-k", "60", "300", "snakemake", *BATCHED,
+           *targets, "--forcerun", "hotstart_ilc", *SMOKE]
+    t0 = time.perf_counter()
+    with subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True) as run:
+        victim = None
+        while victim is None and run.poll() is None and time.perf_counter() - t0 < 200:
+            victim = next((j for j, state, name in squeue()
+                           if state == "RUNNING" and name.startswith("ilc_hotstart")), None)
+            time.sleep(0.5)
+        assert victim, "no hot-start group job was seen running"
+        victim_log = root / "results" / "logs" / "slurm" / f"ilc_hotstart_hotstart_ilc-{victim}.log"
+        t1 = time.perf_counter()
+        while not (victim_log.exists() and ILC_LOG.search(victim_log.read_text())):
+            assert time.perf_counter() - t1 < 60, "the group job started no member"
+            time.sleep(0.2)
+        time.sleep(0.5)  # its first members are under way
+        subprocess.run(["scancel", victim], check=True, timeout=30)
+        log, _ = run.communicate(timeout=420)
+    elapsed = time.perf_counter() - t0
+    assert run.returncode not in (0, 124), log[-3000:]  # failed, and not by the time limit
+    # The group that failed is the one scancel killed: its members that had started.
+    failed = set(ILC_LOG.findall(log[log.index("Error in group"):]))
+    started = set(ILC_LOG.findall(victim_log.read_text()))
+    assert started and started <= failed, (started, failed)
+    missing = [t for t in targets if not (root / t).exists()]
+    print(f"killed SLURM job {victim}: the run failed after {elapsed:.0f} s, "
+          f"{len(missing)} hot-start runs missing")
+    assert missing
+    shutil.rmtree(root / ".snakemake" / "locks", ignore_errors=True)
+    out = bounded(["snakemake", *BATCHED, *targets, "--rerun-incomplete", *SMOKE], root, 400)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    assert_equals_local(root, smoke)
+
+
+def test_a_broken_input_fails_the_batched_run_in_bounded_time_naming_the_log(batched_study):
+    root, _, _, _ = batched_study
+    broken_input_fails(root, BATCHED)
