@@ -1,0 +1,114 @@
+"""The study locally and through the SLURM profiles, back to back on fresh copies, repeated.
+
+Usage: python benchmarks/cluster_time.py [--repeats 2] [--profiles local slurm-batched]
+                                         [-- SNAKEMAKE-ARGUMENTS...]
+
+The profiles need a running SLURM cluster (``tests/cluster/slurm.sh start``). Each repeat runs
+``snakemake all`` once per profile, in the order given, each on a fresh copy of this checkout's
+tracked files (no results/, no .snakemake/): ``--cores 2`` for ``local``, ``--workflow-profile
+workflow/profiles/P`` for a profile P. The arguments after ``--`` (default: ``--configfile
+config/smoke.yaml``) go to every run. It prints each run's wall time, the machine's load average
+before it, its SLURM jobs and the CPU-seconds per ILC job: the ILC job's own (the ``cpu_time`` of
+its benchmark file) and, for slurm-batched, its group job's CPU time per member (the job logs,
+from the job script's ``times``); then each profile's wall time over the local run's, per repeat.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from study_time import fresh_copy
+
+ILC_RULES = ("benchmark_ilc", "hotstart_ilc")
+TIMES = re.compile(r"^(\d+)m([\d.]+)s (\d+)m([\d.]+)s$", re.M)
+
+
+def command(profile: str, extra: list[str]) -> list[str]:
+    run = ["--cores", "2"] if profile == "local" else [
+        "--workflow-profile", f"workflow/profiles/{profile}"]
+    return ["snakemake", "all", *run, *extra]
+
+
+def ilc_cpu(results: Path) -> tuple[int, float]:
+    """The number of ILC jobs and their mean own CPU-seconds (benchmark files, cpu_time)."""
+    values = []
+    for rule in ILC_RULES:
+        for tsv in (results / "benchmarks").glob(f"**/{rule}/*.tsv"):
+            with open(tsv) as fh:
+                values.append(float(next(csv.DictReader(fh, delimiter="\t"))["cpu_time"]))
+    return len(values), statistics.mean(values) if values else float("nan")
+
+
+def group_cpu_per_member(results: Path) -> float | None:
+    """CPU-seconds of the batched profile's ILC group jobs per ILC job they ran (job logs)."""
+    cpu, members = 0.0, 0
+    for log in (results / "logs" / "slurm").glob("ilc_*.log"):
+        text = log.read_text()
+        found = TIMES.findall(text)
+        if len(found) < 2:
+            continue
+        um, us, sm, ss = found[-1]  # the job's processes: user, system
+        cpu += 60 * int(um) + float(us) + 60 * int(sm) + float(ss)
+        members += len(set(re.findall(r"benchmark: (\S+\.tsv)", text)))
+    return cpu / members if members else None
+
+
+def one_run(profile: str, extra: list[str]) -> dict:
+    with tempfile.TemporaryDirectory(prefix="cluster_time_") as tmp:
+        work = Path(tmp)
+        fresh_copy(work)
+        cmd = command(profile, extra)
+        load = os.getloadavg()[0]
+        t0 = time.perf_counter()
+        done = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        log = done.stdout + done.stderr
+        if done.returncode != 0:
+            sys.exit(f"{' '.join(cmd)} failed (exit {done.returncode}):\n"
+                     + "\n".join(log.splitlines()[-30:]))
+        jobs = len(re.findall(r"with (?:SLURM jobid|external jobid)", log))
+        n, own = ilc_cpu(work / "results")
+        return {"wall": wall, "load": load, "jobs": jobs, "ilc": n, "own": own,
+                "group": group_cpu_per_member(work / "results")}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=2, help="runs of each profile")
+    ap.add_argument("--profiles", nargs="+", default=["local", "slurm-batched"],
+                    help="local, or folders of workflow/profiles")
+    ap.add_argument("snakemake", nargs="*", help="arguments of every run (after --)")
+    args = ap.parse_args()
+    extra = args.snakemake or ["--configfile", "config/smoke.yaml"]
+    if args.repeats < 1:
+        ap.error("--repeats must be at least 1")
+    print(f"snakemake all ... {' '.join(extra)}")
+    walls: dict[str, list[float]] = {p: [] for p in args.profiles}
+    for i in range(args.repeats):
+        for profile in args.profiles:
+            r = one_run(profile, extra)
+            walls[profile].append(r["wall"])
+            group = "" if r["group"] is None else f", group job CPU {r['group']:.2f} s per ILC job"
+            print(f"run {i + 1}, {profile}: {r['wall']:.1f} s (load before {r['load']:.1f}); "
+                  f"{r['jobs']} SLURM jobs; {r['ilc']} ILC jobs, own CPU {r['own']:.2f} s each"
+                  f"{group}", flush=True)
+    if "local" in walls:
+        for profile in args.profiles:
+            if profile == "local":
+                continue
+            ratios = [b / a for a, b in zip(walls["local"], walls[profile], strict=True)]
+            print(f"{profile} / local, per repeat: " + ", ".join(f"{x:.2f}" for x in ratios)
+                  + f" (median {statistics.median(ratios):.2f})")
+
+
+if __name__ == "__main__":
+    main()
