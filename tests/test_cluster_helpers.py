@@ -293,6 +293,8 @@ def test_the_job_script_gives_snakemake_the_allocated_cores(slurm, tmp_path):
     assert lines[1] == "snakemake --cores 3 --attempt 1 $HOME"  # the rest as Snakemake wrote it
     assert re.fullmatch(r"jobscript\.sh: SLURM job 77 on \?, cores 3, start \d+\.\d{3}", lines[0])
     assert re.fullmatch(r"jobscript\.sh: SLURM job 77 end \d+\.\d{3} exit 0", lines[2])
+    assert lines[3].startswith("jobscript.sh: CPU time") and len(lines) == 6  # then `times`
+    assert re.fullmatch(r"\d+m[\d.]+s \d+m[\d.]+s", lines[5])  # user, system of the command
 
 
 def test_the_job_script_outside_slurm_runs_the_command_as_written(slurm, tmp_path):
@@ -304,7 +306,7 @@ def test_the_job_script_exits_with_the_commands_status(slurm, tmp_path):
     out = slurm.run(job_script(tmp_path, "false --cores 2 && exit 0 || exit 1"),
                     SLURM_CPUS_PER_TASK="2")
     assert out.returncode == 1
-    assert out.stdout.splitlines()[-1].endswith("exit 1")
+    assert re.search(r"^jobscript\.sh: SLURM job \? end \S+ exit 1$", out.stdout, re.M)
 
 
 # --- the profile --------------------------------------------------------------------------------

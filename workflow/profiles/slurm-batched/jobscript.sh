@@ -10,8 +10,9 @@
 # the profile's `cores` (or `all`, every CPU the node lets the job see, when the profile sets
 # none); this script gives it the CPUs SLURM allocated to the job instead (SLURM_CPUS_PER_TASK,
 # from sbatch --cpus-per-task), so a group's members never use more cores than the group job
-# asked for. It writes the SLURM job id, the cores and the job's start and end (Unix seconds,
-# to the millisecond) to the job's log, and exits with the command's status.
+# asked for. It writes the SLURM job id, the cores, the job's start and end (Unix seconds, to
+# the millisecond) and the CPU time of its processes to the job's log, and exits with the
+# command's status.
 started=$(date +%s.%3N)
 job=$(cat <<'SNAKEMAKE_JOB_COMMAND'
 {exec_job}
@@ -30,4 +31,6 @@ echo "jobscript.sh: SLURM job ${{SLURM_JOB_ID:-?}} on ${{SLURMD_NODENAME:-?}}," 
 (eval "$job")
 rc=$?
 echo "jobscript.sh: SLURM job ${{SLURM_JOB_ID:-?}} end $(date +%s.%3N) exit $rc"
+echo "jobscript.sh: CPU time (user, system) of this script, then of the job's processes:"
+times
 exit "$rc"

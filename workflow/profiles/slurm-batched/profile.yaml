@@ -33,11 +33,11 @@ default-resources:
   slurm_account: none
   mem_mb: 500
   runtime: 10
-# Short ILC jobs (about a second each) ride in groups of 8: one SLURM job, one queue wait and
-# one Snakemake start for 8 ILC runs.
+# Short ILC jobs (about a second each) ride in groups of 20: one SLURM job, one queue wait and
+# one Snakemake start (about 3 s) for 20 ILC runs, run `cores` at a time.
 groups:
   - benchmark_ilc=ilc_benchmark
   - hotstart_ilc=ilc_hotstart
 group-components:
-  - ilc_benchmark=8
-  - ilc_hotstart=8
+  - ilc_benchmark=20
+  - ilc_hotstart=20
