@@ -5,9 +5,10 @@ executor plugin) and workflow/profiles/slurm-batched (the cluster-generic plugin
 group jobs run their members side by side). Each run's files must equal the local run's byte for
 byte, its jobs must really have been SLURM jobs, and a broken input must fail the run in bounded
 time, naming the failed job's log. For the batched profile also: a group's members overlap in
-time and a group job takes less than the sum of its members' times; a job killed with scancel
-fails the run, and a rerun finishes it with the same results. Every call is bounded in time; a
-cluster that does not start fails the tests (it does not skip them).
+time and take less than the sum of their times; a job killed with scancel fails the run, and a
+rerun finishes it with the same results; an interrupted run (SIGINT) cancels its SLURM jobs.
+Every call is bounded in time; a cluster that does not start fails the tests (it does not skip
+them).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from __future__ import annotations
 import csv
 import re
 import shutil
+import signal
 import subprocess
 import threading
 import time
@@ -255,6 +257,44 @@ def test_a_job_killed_with_scancel_fails_the_run_and_a_rerun_finishes_it(batched
     out = bounded(["snakemake", *BATCHED, *targets, "--rerun-incomplete", *SMOKE], root, 400)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     assert_equals_local(root, smoke)
+
+
+def test_an_interrupted_batched_run_cancels_its_slurm_jobs(batched_study):
+    root, _, _, _ = batched_study
+    targets = [str(p) for p in run_files(root) if "/hotstart/" in str(p)]
+    # Status checks 10 s apart: the executor takes the jobs it is checking out of the list it
+    # cancels from (docs/cluster.md), so an interrupt during a check would miss them.
+    cmd = ["timeout", "--foreground", "-s", "INT", "-k", "60", "300", "snakemake", *BATCHED,
+           *targets, "--forcerun", "hotstart_ilc", "--seconds-between-status-checks", "10",
+           *SMOKE]
+    with subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True) as run:
+        t0 = time.perf_counter()
+        while run.poll() is None and time.perf_counter() - t0 < 200:
+            if any(state == "RUNNING" and name.startswith("ilc_hotstart")
+                   for _, state, name in squeue()):
+                break
+            time.sleep(0.5)
+        time.sleep(2)  # every group job submitted; its first status check is over
+        run.send_signal(signal.SIGINT)  # Ctrl-C; timeout passes it on to Snakemake
+        t1 = time.perf_counter()
+        log, _ = run.communicate(timeout=120)
+    stopped = time.perf_counter() - t1
+    ids = external_ids(log)
+    assert len(ids) >= 2 and run.returncode != 0, log[-3000:]
+    time.sleep(6)  # SLURM's KillWait (5 s) after scancel's SIGTERM
+    states = {j: scontrol_state(j) for j in ids}
+    print(f"interrupted: Snakemake stopped {stopped:.1f} s after SIGINT; its SLURM jobs: {states}")
+    assert stopped < 60, stopped
+    assert set(states.values()) == {"CANCELLED"}, states  # scancel ended them, not their end
+    shutil.rmtree(root / ".snakemake" / "locks", ignore_errors=True)
+
+
+def scontrol_state(jobid: str) -> str:
+    out = subprocess.run(["scontrol", "show", "job", "-o", jobid], capture_output=True,
+                         text=True, timeout=20)
+    m = re.search(r" JobState=(\w+)", out.stdout)
+    return m[1] if m else out.stderr.strip()
 
 
 def test_a_broken_input_fails_the_batched_run_in_bounded_time_naming_the_log(batched_study):
