@@ -1,16 +1,18 @@
 """The study locally and through the SLURM profiles, back to back on fresh copies, repeated.
 
 Usage: python benchmarks/cluster_time.py [--repeats 2] [--profiles local slurm-batched]
-                                         [-- SNAKEMAKE-ARGUMENTS...]
+                                         [--fleet M] [-- SNAKEMAKE-ARGUMENTS...]
 
 The profiles need a running SLURM cluster (``tests/cluster/slurm.sh start``). Each repeat runs
 ``snakemake all`` once per profile, in the order given, each on a fresh copy of this checkout's
 tracked files (no results/, no .snakemake/): ``--cores 2`` for ``local``, ``--workflow-profile
-workflow/profiles/P`` for a profile P. The arguments after ``--`` (default: ``--configfile
-config/smoke.yaml``) go to every run. It prints each run's wall time, the machine's load average
-before it, its SLURM jobs and the CPU-seconds per ILC job: the ILC job's own (the ``cpu_time`` of
-its benchmark file) and, for slurm-batched, its group job's CPU time per member (the job logs,
-from the job script's ``times``); then each profile's wall time over the local run's, per repeat.
+workflow/profiles/P`` for a profile P. Every run gets the arguments after ``--``; by default
+``--configfile config/smoke.yaml``, or with ``--fleet M`` a config file of the paper's study on
+a generated fleet of M machines, two thirds of them training (as ``planning.py`` plans it). It
+prints each run's wall time, the machine's load average before it, its SLURM jobs and the
+CPU-seconds per ILC job: the ILC job's own (the ``cpu_time`` of its benchmark file) and, for
+slurm-batched, its group job's CPU time per member (the job logs, from the job script's
+``times``); then each profile's wall time over the local run's, per repeat.
 """
 
 from __future__ import annotations
@@ -26,9 +28,12 @@ import tempfile
 import time
 from pathlib import Path
 
+import yaml
+from planning import train_systems
 from study_time import fresh_copy
 
 ILC_RULES = ("benchmark_ilc", "hotstart_ilc")
+FLEET = "fleet_time.yaml"  # the config file of --fleet, in each fresh copy
 TIMES = re.compile(r"^(\d+)m([\d.]+)s (\d+)m([\d.]+)s$", re.M)
 
 
@@ -62,10 +67,14 @@ def group_cpu_per_member(results: Path) -> float | None:
     return cpu / members if members else None
 
 
-def one_run(profile: str, extra: list[str]) -> dict:
+def one_run(profile: str, extra: list[str], fleet: int | None) -> dict:
     with tempfile.TemporaryDirectory(prefix="cluster_time_") as tmp:
         work = Path(tmp)
         fresh_copy(work)
+        if fleet is not None:
+            (work / FLEET).write_text(yaml.safe_dump({"fleet": {"machines": fleet},
+                                                      "split": {"train_systems":
+                                                                train_systems(fleet)}}))
         cmd = command(profile, extra)
         load = os.getloadavg()[0]
         t0 = time.perf_counter()
@@ -86,16 +95,18 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=2, help="runs of each profile")
     ap.add_argument("--profiles", nargs="+", default=["local", "slurm-batched"],
                     help="local, or folders of workflow/profiles")
+    ap.add_argument("--fleet", type=int, metavar="M", help="a generated fleet of M machines")
     ap.add_argument("snakemake", nargs="*", help="arguments of every run (after --)")
     args = ap.parse_args()
-    extra = args.snakemake or ["--configfile", "config/smoke.yaml"]
+    default = ["--configfile", FLEET if args.fleet else "config/smoke.yaml"]
+    extra = args.snakemake or default
     if args.repeats < 1:
         ap.error("--repeats must be at least 1")
     print(f"snakemake all ... {' '.join(extra)}")
     walls: dict[str, list[float]] = {p: [] for p in args.profiles}
     for i in range(args.repeats):
         for profile in args.profiles:
-            r = one_run(profile, extra)
+            r = one_run(profile, extra, args.fleet)
             walls[profile].append(r["wall"])
             group = "" if r["group"] is None else f", group job CPU {r['group']:.2f} s per ILC job"
             print(f"run {i + 1}, {profile}: {r['wall']:.1f} s (load before {r['load']:.1f}); "
