@@ -33,11 +33,23 @@ default-resources:
   slurm_account: none
   mem_mb: 500
   runtime: 10
-# Short ILC jobs (about a second each) ride in groups of 20: one SLURM job, one queue wait and
-# one Snakemake start (about 3 s) for 20 ILC runs, run `cores` at a time.
+# Every cluster job starts Snakemake once (about 3 CPU-seconds, the workflow's parse), so jobs
+# ride in groups: the short ILC jobs (about a second each) 20 to a SLURM job, and the few jobs of
+# each other stage together (the compiles; the burner runs and simulated shards; the models and
+# their predictions). A group's members run `cores` at a time.
 groups:
+  - build_solver=build
+  - build_rollout=build
+  - burner_run=training_data
+  - simulate=training_data
+  - train_forest=learn
+  - train_network=learn
+  - predict=learn
   - benchmark_ilc=ilc_benchmark
   - hotstart_ilc=ilc_hotstart
 group-components:
+  - build=20
+  - training_data=20
+  - learn=20
   - ilc_benchmark=20
   - ilc_hotstart=20
