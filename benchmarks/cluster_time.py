@@ -12,7 +12,9 @@ a generated fleet of M machines, two thirds of them training (as ``planning.py``
 prints each run's wall time, the machine's load average before it, its SLURM jobs and the
 CPU-seconds per ILC job: the ILC job's own (the ``cpu_time`` of its benchmark file) and, for
 slurm-batched, its group job's CPU time per member (the job logs, from the job script's
-``times``); then each profile's wall time over the local run's, per repeat.
+``times``); then each profile's wall time over the local run's, per repeat. ``--timeline``
+also prints, for each slurm-batched run, every SLURM job's start and end (seconds after the
+run's start), its cores, its CPU time and its members.
 """
 
 from __future__ import annotations
@@ -53,17 +55,37 @@ def ilc_cpu(results: Path) -> tuple[int, float]:
     return len(values), statistics.mean(values) if values else float("nan")
 
 
+def cpu_seconds(log_text: str) -> float | None:
+    """The CPU time of a SLURM job's processes, from the job script's ``times`` (user + system)."""
+    found = TIMES.findall(log_text)
+    if len(found) < 2:
+        return None
+    um, us, sm, ss = found[-1]
+    return 60 * int(um) + float(us) + 60 * int(sm) + float(ss)
+
+
+def timeline(results: Path, t0: float) -> list[tuple[float, float, int, float, int, str]]:
+    """(start, end, cores, CPU-seconds, members, name) of each SLURM job of a batched run."""
+    rows = []
+    for log in (results / "logs" / "slurm").glob("*.log"):
+        text = log.read_text()
+        start = re.search(r"^jobscript\.sh: .* cores (\d+), start (\d+\.\d+)$", text, re.M)
+        end = re.search(r"^jobscript\.sh: SLURM job \S+ end (\d+\.\d+)", text, re.M)
+        if start and end:
+            rows.append((float(start[2]) - t0, float(end[1]) - t0, int(start[1]),
+                         cpu_seconds(text) or 0.0,
+                         len(set(re.findall(r"benchmark: (\S+\.tsv)", text))), log.stem))
+    return sorted(rows)
+
+
 def group_cpu_per_member(results: Path) -> float | None:
     """CPU-seconds of the batched profile's ILC group jobs per ILC job they ran (job logs)."""
     cpu, members = 0.0, 0
     for log in (results / "logs" / "slurm").glob("ilc_*.log"):
         text = log.read_text()
-        found = TIMES.findall(text)
-        if len(found) < 2:
-            continue
-        um, us, sm, ss = found[-1]  # the job's processes: user, system
-        cpu += 60 * int(um) + float(us) + 60 * int(sm) + float(ss)
-        members += len(set(re.findall(r"benchmark: (\S+\.tsv)", text)))
+        if (seconds := cpu_seconds(text)) is not None:
+            cpu += seconds
+            members += len(set(re.findall(r"benchmark: (\S+\.tsv)", text)))
     return cpu / members if members else None
 
 
@@ -77,7 +99,7 @@ def one_run(profile: str, extra: list[str], fleet: int | None) -> dict:
                                                                 train_systems(fleet)}}))
         cmd = command(profile, extra)
         load = os.getloadavg()[0]
-        t0 = time.perf_counter()
+        t0, started = time.perf_counter(), time.time()
         done = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
         wall = time.perf_counter() - t0
         log = done.stdout + done.stderr
@@ -87,7 +109,8 @@ def one_run(profile: str, extra: list[str], fleet: int | None) -> dict:
         jobs = len(re.findall(r"with (?:SLURM jobid|external jobid)", log))
         n, own = ilc_cpu(work / "results")
         return {"wall": wall, "load": load, "jobs": jobs, "ilc": n, "own": own,
-                "group": group_cpu_per_member(work / "results")}
+                "group": group_cpu_per_member(work / "results"),
+                "timeline": timeline(work / "results", started)}
 
 
 def main() -> None:
@@ -96,6 +119,7 @@ def main() -> None:
     ap.add_argument("--profiles", nargs="+", default=["local", "slurm-batched"],
                     help="local, or folders of workflow/profiles")
     ap.add_argument("--fleet", type=int, metavar="M", help="a generated fleet of M machines")
+    ap.add_argument("--timeline", action="store_true", help="every SLURM job of batched runs")
     ap.add_argument("snakemake", nargs="*", help="arguments of every run (after --)")
     args = ap.parse_args()
     default = ["--configfile", FLEET if args.fleet else "config/smoke.yaml"]
@@ -112,6 +136,10 @@ def main() -> None:
             print(f"run {i + 1}, {profile}: {r['wall']:.1f} s (load before {r['load']:.1f}); "
                   f"{r['jobs']} SLURM jobs; {r['ilc']} ILC jobs, own CPU {r['own']:.2f} s each"
                   f"{group}", flush=True)
+            if args.timeline and r["timeline"]:
+                print("  start    end  cores  CPU s  members  SLURM job")
+                for start, end, cores, cpu, members, name in r["timeline"]:
+                    print(f"{start:7.1f} {end:6.1f} {cores:6d} {cpu:6.1f} {members:8d}  {name}")
     if "local" in walls:
         for profile in args.profiles:
             if profile == "local":
