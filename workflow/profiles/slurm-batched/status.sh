@@ -6,7 +6,8 @@
 # what `sbatch --parsable` printed: ID, or ID;CLUSTER on a multi-cluster site (-M CLUSTER).
 #
 # How it decides (each step only when the one before it does not know the job):
-#   1. squeue -j ID: a job it lists (pending, running, completing, suspended, ...) is running;
+#   1. squeue -j ID: a job it lists is decided by the state it shows (pending, running,
+#      completing, suspended and the like: running);
 #   2. the job has left squeue: `scontrol show job ID` (the controller keeps ended jobs for
 #      MinJobAge): success only for JobState=COMPLETED with ExitCode=0:0, failed for any other
 #      ended state, running while it says the job is active;
