@@ -253,5 +253,5 @@ evidence:
   # from the stored runs of every split on this grid of tolerances (ilc/nu_tolerance,
   # ilc/cost_tolerance).
   rule_grid: {nu_tolerance: [0.01, 0.015, 0.02, 0.03], cost_tolerance: [0.02, 0.05, 0.10]}
-  # Bootstrap intervals of the rank correlations (evidence_consistency).
+  # Bootstrap intervals of the rank correlations (evidence_credit's consistency table).
   bootstrap: {samples: 2000, seed: 2022, level: 0.95}

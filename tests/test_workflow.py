@@ -126,7 +126,10 @@ def test_the_sweeps_default_split_is_table1(smoke):
     """The evidence table of the default split holds the same Table I rows as table1."""
     main = pd.read_csv(smoke / "results" / "table1.csv", dtype={"system": str})
     sweep = pd.read_csv(smoke / "results" / "table1_evidence.csv", dtype={"system": str})
-    assert set(sweep["fidelity"].dropna()) == {"approximate", "plant", "consistent"}
+    # the three simulator fidelities, and the consistent network trained on its simulated set alone
+    assert set(sweep["fidelity"].dropna()) == {
+        "approximate", "plant", "consistent", "consistent_sim_only"}
+    assert set(sweep.loc[sweep["fidelity"] == "consistent_sim_only", "method"]) == {"burner"}
     keys = ["method", "metric", "system"]
     for method in ("direct", "copy", "oracle"):
         mine = sweep[sweep["method"] == method].set_index(keys)

@@ -28,6 +28,7 @@ cores: 2
 scheduler: greedy
 rerun-incomplete: true
 printshellcmds: true
+report-stylesheet: workflow/report/style.css
 default-resources:
   slurm_partition: main
   slurm_account: none
@@ -44,6 +45,7 @@ groups:
   - simulate=training_data
   - train_forest=learn
   - train_network=learn
+  - train_network_sim_only=learn
   - predict=learn
   - benchmark_ilc=ilc_benchmark
   - hotstart_ilc=ilc_hotstart
