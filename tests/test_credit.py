@@ -240,3 +240,27 @@ def test_rule_recomputed_from_run_files_by_hand(smoke):
     table = rule_table(bench, {"burner": hot}, [nu_tol], [cost_tol])
     cell = table[(table.metric == "iterations_saved") & (table.system == "pooled")]
     assert cell["value"].iloc[0] == pytest.approx(expected)
+
+
+def test_the_transient_tells_a_swinging_run_from_a_settling_one():
+    from hotstart.study.credit import transient, transient_summary
+
+    swinging = {"J": [100.0, 90.0, 110.0, 90.0, 110.0, 92.0, 108.0, 94.0, 104.0, 100.0],
+                "nu": [[0.3, 0.0, 0.0, 0.0], [0.05, 0.0, 0.0, 0.0], [0.019, 0.01, 0.0, 0.0],
+                       *[[0.01] * 4] * 7]}
+    settling = {"J": [100.0, 96.0, 98.0, 99.0, 99.5, 100.0, 100.0, 100.0, 100.0, 100.0],
+                "nu": [[0.01] * 4] * 10}
+    a, b = transient(swinging, 0.02), transient(settling, 0.02)
+    assert a["cost_alternates"] is True and b["cost_alternates"] is False
+    # |J_(i+1) - J_i| for i = 2..5: 20, 20, 20, 18; over J_final 100.
+    assert a["cost_swing"] == pytest.approx(0.195)
+    assert b["cost_swing"] == pytest.approx((2 + 1 + 0.5 + 0.5) / 4 / 100)
+    assert (a["max_nu_1"], a["meets_nu_1"], a["meets_nu_3"]) == (0.3, False, True)
+    short = transient({"J": [1.0, 2.0, 3.0], "nu": [[0.0]] * 3}, 0.02)
+    assert np.isnan(short["cost_alternates"]) and np.isnan(short["max_nu_4"])
+    rows = pd.DataFrame([{"method": "m", "iterations": 6, **a}, {"method": "m", "iterations": 1,
+                                                                  **b}])
+    s = transient_summary(rows).iloc[0]
+    assert (s["runs"], s["iterations"], s["cost_alternates"], s["cost_alternates_of"]) == (
+        2, 3.5, 1, 2)
+    assert s["share_meets_nu_2"] == 0.5 and s["median_max_nu_1"] == pytest.approx(0.155)

@@ -75,3 +75,20 @@ def test_summary_over_splits_counts_a_non_converged_run_as_budget_plus_one():
     assert cell["paper"] == 25
     half = stats.t.ppf(0.975, 1) * cell["std"] / np.sqrt(2)
     assert cell["ci_low"] == pytest.approx(cell["mean"] - half)
+
+
+def test_the_summary_prints_the_level_and_the_unit_it_was_computed_at():
+    from hotstart.study.evidence import level_label, summary_markdown
+
+    rows = pd.DataFrame([{"split_seed": k, "method": "direct", "fidelity": "", "metric": m,
+                          "system": "1", "value": v, "paper": np.nan, "n_pairs": 4,
+                          "n_not_converged": 0}
+                         for k, v in enumerate([10.0, 20.0, 35.0])
+                         for m in ("iterations_saved", "initial_motion")])
+    wide, narrow = summarize(rows, 0.95), summarize(rows, 0.8)
+    assert (narrow["ci_high"] - narrow["ci_low"] < wide["ci_high"] - wide["ci_low"]).all()
+    assert set(narrow["interval"]) == {"t, 80%"} and level_label(0.975) == "97.5%"
+    md = summary_markdown(narrow, ["1"], "fleet", 0.8)
+    assert "| Sys. 1 | fleets |" in md and "mean over fleets [Student-t 80% interval" in md
+    assert "95%" not in md and "split" not in md
+    assert "Student-t 95% interval" in summary_markdown(wide, ["1"])

@@ -35,6 +35,37 @@ rule consistency:
         "../scripts/consistency.py"
 
 
+rule transient:
+    """How every run of the default split approaches convergence, per method."""
+    input:
+        unpack(transient_inputs),
+    output:
+        rows="results/evidence/transient.csv",
+        summary=report(
+            "results/evidence/transient_summary.csv",
+            caption="../report/transient.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/transient_summary.md",
+    log:
+        "results/logs/transient.log",
+    benchmark:
+        "results/benchmarks/transient.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library("study.credit", "study.table1", "study.runfile"),
+        split=SPLIT,
+        methods=SPLIT_METHODS,
+        nu_tolerance=config["ilc"]["nu_tolerance"],
+    script:
+        "../scripts/transient.py"
+
+
 rule rule_sensitivity:
     """Table I of every split recomputed from its stored runs on a grid of rule tolerances."""
     input:
@@ -159,6 +190,7 @@ rule prior_shift:
         split=SPLIT,
         settings=PRIOR_SETTINGS,
         untrained=UNTRAINED_SYSTEMS,
+        level=EVIDENCE["level"],
     script:
         "../scripts/prior_shift.py"
 
@@ -187,6 +219,7 @@ rule fig_prior_shift:
     params:
         code=library("study.figures", "study.runfile", "study.table1"),
         figure="prior_shift",
+        level=EVIDENCE["level"],
     script:
         "../scripts/figure.py"
 
@@ -278,6 +311,7 @@ rule fig_fleets:
     params:
         code=library("study.figures", "study.runfile", "study.table1"),
         figure="fleets",
+        level=EVIDENCE["level"],
     script:
         "../scripts/figure.py"
 
@@ -288,6 +322,7 @@ rule evidence_credit:
     input:
         "results/evidence/credit.md",
         "results/evidence/consistency_summary.md",
+        "results/evidence/transient_summary.md",
         "results/evidence/burner_use.md",
 
 

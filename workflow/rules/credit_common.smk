@@ -18,6 +18,11 @@ def consistency_inputs(wildcards):
     }
 
 
+def transient_inputs(wildcards):
+    """The default split's runs of every method of Table I over splits."""
+    return study_runs("results", SPLIT_METHODS)
+
+
 def rule_grid_inputs(wildcards):
     """Every split's benchmark and hot-started runs, by split seed."""
     out = {}

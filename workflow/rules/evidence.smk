@@ -189,6 +189,7 @@ for figure in EVIDENCE_FIGURES:
         params:
             code=library("study.figures", "study.runfile", "study.table1"),
             figure=figure,
+            level=EVIDENCE["level"],
         script:
             "../scripts/figure.py"
 
@@ -290,6 +291,7 @@ rule evidence:
         rules.evidence_diagnosis.input,
         "results/evidence/credit.md",
         "results/evidence/consistency_summary.md",
+        "results/evidence/transient_summary.md",
         "results/evidence/burner_use.md",
         "results/evidence/prior_shift.md",
         expand("results/evidence/prior_shift.{ext}", ext=["png", "pdf"]),

@@ -15,6 +15,7 @@ from hotstart.study.credit import (  # noqa: E402
     table_markdown,
 )
 from hotstart.study.diagnostics import benchmark_predictions  # noqa: E402
+from hotstart.study.evidence import level_label  # noqa: E402
 from hotstart.study.runfile import load  # noqa: E402
 from hotstart.study.table1 import load_study_runs  # noqa: E402
 
@@ -45,5 +46,5 @@ wide = wide.pivot(index="method", columns="with", values="cell").reindex(
 write_atomic(out.md, table_markdown(
     wide, {"method": "method (default split)", **{c: c for c in columns}},
     "Spearman's rank correlation over the validation pairs between the iterations a run needs "
-    f"and each property of its start [{float(boot['level']):.0%} bootstrap interval, "
+    f"and each property of its start [{level_label(float(boot['level']))} bootstrap interval, "
     f"{int(boot['samples'])} resamples of the pairs]; 'all' pools every method's runs."))

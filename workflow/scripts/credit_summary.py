@@ -12,6 +12,7 @@ import pandas as pd  # noqa: E402
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.study.credit import interval_cell, paired_differences  # noqa: E402
+from hotstart.study.evidence import level_label, system_label  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 
@@ -23,12 +24,7 @@ rows["method"] = [m if not f else f"{m}/{f}" for m, f in zip(rows["method"], row
 rows = rows.rename(columns={params.unit_column: unit})
 table = paired_differences(rows, unit, [tuple(p) for p in params.pairs], float(params.level))
 write_atomic(out.csv, table.to_csv(index=False, float_format="%.6g"))
-
-def scope_label(scope: str) -> str:
-    return f"Sys. {scope}" if scope.isdigit() else scope
-
-
-lines = ["| a minus b | metric | " + " | ".join(scope_label(s) for s in params.scopes)
+lines = ["| a minus b | metric | " + " | ".join(system_label(s) for s in params.scopes)
          + f" | {unit}s |",
          "|" + "---|" * (3 + len(params.scopes))]
 for (a, b, metric), block in table.groupby(["a", "b", "metric"], sort=False):
@@ -45,12 +41,13 @@ for scope in params.scopes:
     mean = cell.groupby("method")["value"].mean()
     if a not in mean or b not in mean:
         continue
-    line = (f"{scope_label(scope)}: {b} saves {mean[b]:.0f}% of the iterations on average over "
+    line = (f"{system_label(scope)}: {b} saves {mean[b]:.0f}% of the iterations on average over "
             f"the {unit}s, {a} {mean[a]:.0f}%")
     share.append(line + (f": a share of {mean[a] / mean[b]:.0%}" if mean[b] > 0 else
                          " (no share: the network saves no iterations here)"))
 write_atomic(out.md, "\n".join(lines) + f"\n\nPercentage points: mean of the paired difference "
-             f"a - b over the {unit}s [Student-t 95% interval]. {params.covers}\n\n"
+             f"a - b over the {unit}s [Student-t {level_label(float(params.level))} interval]. "
+             f"{params.covers}\n\n"
              "The share of the consistent network's saving that the drive_model start gives "
              "without learning (ratio of the mean savings):\n\n"
              + "\n".join(f"- {s}" for s in share) + "\n")

@@ -42,16 +42,18 @@ elif params.figure in ("table1_intervals", "fleets"):
     rows, summary = (pd.read_csv(path, dtype={"system": str, "fidelity": str}).fillna(
         {"fidelity": ""}) for path in (inp.rows, inp.summary))
     fig = figures.table1_intervals(rows, summary,
-                                   "fleet" if params.figure == "fleets" else "split")
+                                   "fleet" if params.figure == "fleets" else "split",
+                                   float(params.level))
 elif params.figure == "prior_shift":
     import pandas as pd
 
-    fig = figures.prior_shift(pd.read_csv(inp.table))
+    fig = figures.prior_shift(pd.read_csv(inp.table), float(params.level))
 elif params.figure in ("precision_curve", "training_fraction"):
     import pandas as pd
 
     table = pd.read_csv(inp.table, dtype={"fidelity": str}).fillna({"fidelity": ""})
-    fig = getattr(figures, params.figure)(table)
+    fig = (figures.precision_curve(table) if params.figure == "precision_curve"
+           else figures.training_fraction(table, float(params.level)))
 else:
     raise ValueError(f"unknown figure {params.figure!r}")
 figures.save_figure(fig, *snakemake.output)  # noqa: F821

@@ -24,8 +24,7 @@ write_atomic(out.rows, rows.to_csv(index=False, float_format="%.6g"))
 summary = over_units(rows, "fleet", float(params.level)).rename(columns={"n_fleets": "n_splits"})
 summary["paper"] = np.nan
 write_atomic(out.summary, summary.to_csv(index=False, float_format="%.6g"))
-md = summary_markdown(summary, list(rows["system"].unique()))
-md = md.replace("| splits |", "| fleets |").replace("mean over splits", "mean over fleets")
+md = summary_markdown(summary, list(rows["system"].unique()), "fleet", float(params.level))
 write_atomic(out.md, md + f"\nFleets: {len(params.seeds)} generated fleets of "
              f"{params.machines} machines (seeds {', '.join(str(s) for s in params.seeds)}); "
              "each with its own split, network seed and simulator seed.\n")

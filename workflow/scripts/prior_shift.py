@@ -10,6 +10,7 @@ import pandas as pd  # noqa: E402
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.study.credit import interval_cell  # noqa: E402
+from hotstart.study.evidence import level_label, system_label  # noqa: E402
 from hotstart.study.table1 import load_study_runs, table1  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
@@ -40,8 +41,7 @@ for s in params.settings:
 table = pd.DataFrame(rows)
 write_atomic(out.csv, table.to_csv(index=False, float_format="%.6g"))
 
-head = ["setting", "prior", "start", *[f"{m.replace('_', ' ')}: "
-                                        + (f"Sys. {sc}" if str(sc).isdigit() else sc)
+head = ["setting", "prior", "start", *[f"{m.replace('_', ' ')}: {system_label(sc)}"
                                         for m in ("iterations_saved", "initial_motion")
                                         for sc in scopes]]
 lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -66,6 +66,6 @@ note = ("Percent, the default split's validation pairs (system "
         "burner-run network trained on the consistent simulator with that prior; 'drive_model': "
         "the control step on P-hat with the prior's means, no learning. The default row (bold) "
         "is the config's simulator/consistent, and beside it the mean over the evidence's splits "
-        "[Student-t 95% interval]: a shift that moves a value less than that interval is within "
-        "the luck of the split.")
+        f"[Student-t {level_label(float(params.level))} interval]: a shift that moves a value "
+        "less than that interval is within the luck of the split.")
 write_atomic(out.md, "\n".join(lines) + "\n\n" + note + "\n")

@@ -10,7 +10,7 @@ import pandas as pd  # noqa: E402
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.study.credit import rule_table, table_markdown  # noqa: E402
-from hotstart.study.evidence import t_interval  # noqa: E402
+from hotstart.study.evidence import level_label, t_interval  # noqa: E402
 from hotstart.study.table1 import load_study_runs  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
@@ -34,7 +34,7 @@ for key, block in rows.groupby(keys, sort=False):
                   "benchmark_not_converged": int(block["benchmark_not_converged"].sum())})
 summary = pd.DataFrame(cells)
 write_atomic(out.summary, summary.to_csv(index=False, float_format="%.6g"))
-text = []
+text, level = [], level_label(float(params.level))
 for metric in ("iterations_saved",):
     for scope in ("average", "pooled"):
         block = summary[(summary.metric == metric) & (summary.system == scope)].copy()
@@ -45,8 +45,8 @@ for metric in ("iterations_saved",):
         wide = block.pivot(index="method", columns="col", values="cell")
         wide = wide.reindex(index=params.methods, columns=list(dict.fromkeys(block["col"])))
         text.append(f"Iterations saved ({scope}), percent: mean over {len(params.studies)} "
-                    "splits [Student-t 95% interval]; columns: the nu tolerance and the cost "
-                    "tolerance of the rule (the study's: nu 0.02, J 5%).\n")
+                    f"splits [Student-t {level} interval]; columns: the nu tolerance and the "
+                    "cost tolerance of the rule (the study's: nu 0.02, J 5%).\n")
         text.append(table_markdown(wide.reset_index(), {"method": "method",
                                                         **{c: c for c in wide.columns}}))
 write_atomic(out.md, "\n".join(text))

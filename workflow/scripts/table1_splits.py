@@ -17,7 +17,7 @@ rows = pd.concat([pd.read_csv(p, dtype={"system": str, "fidelity": str}).fillna(
 summary = summarize(rows, float(params.level))
 write_atomic(out.rows, rows.to_csv(index=False, float_format="%.6g"))
 write_atomic(out.summary, summary.to_csv(index=False, float_format="%.6g"))
-md = summary_markdown(summary, list(rows["system"].unique()))
+md = summary_markdown(summary, list(rows["system"].unique()), "split", float(params.level))
 write_atomic(out.md, md)
 write_atomic(out.html, markdown_to_html(md, "Table I over the evidence splits"))
 write_atomic(out.rst, markdown_to_rst(md, "Table I over the evidence splits"))

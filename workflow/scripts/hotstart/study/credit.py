@@ -8,6 +8,8 @@
 - ``rule_table``: Table I recomputed from stored runs with other tolerances of the rule.
 - ``paired_differences``: a method minus another, per split (or fleet), with a Student-t
   interval of the mean difference.
+- ``transient``: how a run's iterations approach convergence (max nu per iteration, whether the
+  cost alternates, how far it swings), to say where a start's extra iterations go.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from ..control.ilc import iterations_to_converge
-from .evidence import t_interval
+from .evidence import level_label, t_interval
 from .table1 import table1
 
 SCOPES = ("pooled", "average")
@@ -120,7 +122,7 @@ def paired_differences(rows: pd.DataFrame, unit: str, pairs: list[tuple[str, str
             mean, sd, lo, hi = t_interval(diffs, level)
             out.append({"a": a, "b": b, "metric": metric, "system": system, "mean": mean,
                         "std": sd, "ci_low": lo, "ci_high": hi, "n": len(diffs),
-                        "over": unit, "interval": f"t, {level:.0%}"})
+                        "over": unit, "interval": f"t, {level_label(level)}"})
     return pd.DataFrame(out)
 
 
@@ -136,6 +138,50 @@ def consistency_rows(method: str, predictions: dict, hot: dict, benchmark: dict,
     rows["pid_share"] = [pid_share(hot[(s, t)]) for s, t in zip(rows["system"], rows["task"],
                                                                strict=True)]
     return rows
+
+
+def transient(record: dict, nu_tolerance: float, first: int = 4) -> dict:
+    """How one run approaches convergence.
+
+    ``max_nu_<i>`` and ``meets_nu_<i>`` (every nu entry below ``nu_tolerance``) for iterations
+    1..``first``; ``cost_alternates``: the cost change J_(i+1) - J_i flips sign at every
+    iteration i = 2..7 (an iterate that swings back and forth; NaN with fewer than 8
+    iterations); ``cost_swing``: the mean |J_(i+1) - J_i| / |J_final| over i = 2..5 (NaN with
+    fewer than 6 iterations).
+    """
+    nu = [np.asarray(v, dtype=float) for v in record["nu"]]
+    J = np.asarray(record["J"], dtype=float)
+    out = {}
+    for i in range(1, first + 1):
+        m = float(nu[i - 1].max()) if i <= len(nu) else float("nan")
+        out[f"max_nu_{i}"] = m
+        out[f"meets_nu_{i}"] = bool(m < nu_tolerance) if np.isfinite(m) else float("nan")
+    d = np.diff(J)  # d[k] = J_(k+2) - J_(k+1): d[1] is J_3 - J_2
+    out["cost_alternates"] = (bool(np.all(np.sign(d[1:6]) * np.sign(d[2:7]) < 0))
+                              if len(J) >= 8 else float("nan"))
+    out["cost_swing"] = (float(np.mean(np.abs(d[1:5])) / abs(J[-1])) if len(J) >= 6
+                         else float("nan"))
+    return out
+
+
+def transient_summary(rows: pd.DataFrame, first: int = 4) -> pd.DataFrame:
+    """Per method (rows of ``transient`` with method and iterations): runs, mean iterations,
+    median max nu and share of runs meeting the nu test per iteration, runs whose cost
+    alternates, median cost swing."""
+    out = []
+    for method, block in rows.groupby("method", sort=False):
+        row = {"method": method, "runs": len(block),
+               "iterations": float(block["iterations"].mean())}
+        for i in range(1, first + 1):
+            row[f"median_max_nu_{i}"] = float(block[f"max_nu_{i}"].median())
+        for i in range(1, first + 1):
+            row[f"share_meets_nu_{i}"] = float(block[f"meets_nu_{i}"].astype(float).mean())
+        alternates = block["cost_alternates"].dropna()
+        row["cost_alternates"] = int(alternates.astype(bool).sum())
+        row["cost_alternates_of"] = len(alternates)
+        row["median_cost_swing"] = float(block["cost_swing"].median())
+        out.append(row)
+    return pd.DataFrame(out)
 
 
 def table_markdown(table: pd.DataFrame, columns: dict[str, str], note: str = "") -> str:
@@ -170,5 +216,5 @@ def over_units(rows: pd.DataFrame, unit: str, level: float) -> pd.DataFrame:
         out.append({**dict(zip(keys, key, strict=True)), "mean": mean, "std": sd,
                     "ci_low": lo, "ci_high": hi, f"n_{unit}s": int(block["value"].notna().sum()),
                     "n_not_converged": int(block["n_not_converged"].sum()),
-                    "interval": f"t, {level:.0%}, over {unit}s"})
+                    "interval": f"t, {level_label(level)}, over {unit}s"})
     return pd.DataFrame(out)

@@ -1,5 +1,5 @@
 """Evidence beyond one Table I: Table I over many splits, with the mean, the standard
-deviation and a Student-t 95% interval per cell, and its Markdown summary. The starts the
+deviation and a Student-t interval per cell, and its Markdown summary. The starts the
 evidence compares without learning are in ``baselines``."""
 
 from __future__ import annotations
@@ -13,6 +13,16 @@ METHOD_NAMES = {"direct": "Direct", "burner": "Burner-run", "copy": "Copy (basel
                 "transfer": "Transfer (baseline)", "drive_model": "Drive model (baseline)",
                 "true_model": "True model (reference)"}
 FIDELITY_NAMES = {"consistent_sim_only": "consistent, simulated set only"}
+
+
+def level_label(level: float) -> str:
+    """A confidence level as the tables and figures print it: 0.95 -> '95%'."""
+    return f"{100 * level:g}%"
+
+
+def system_label(system: str) -> str:
+    """A system's column name: '1' -> 'Sys. 1'; 'average' and 'pooled' as they are."""
+    return f"Sys. {system}" if str(system).isdigit() else str(system)
 
 
 def t_interval(values, level: float = 0.95) -> tuple[float, float, float, float]:
@@ -44,23 +54,24 @@ def summarize(rows: pd.DataFrame, level: float = 0.95) -> pd.DataFrame:
     for key, block in rows.groupby(keys, sort=False):
         mean, sd, lo, hi = t_interval(block["value"], level)
         out.append({**dict(zip(keys, key, strict=True)), "mean": mean, "std": sd,
-                    "ci_low": lo, "ci_high": hi, "interval": f"t, {level:.0%}",
+                    "ci_low": lo, "ci_high": hi, "interval": f"t, {level_label(level)}",
                     "n_splits": int(block["value"].notna().sum()),
                     "n_not_converged": int(block["n_not_converged"].sum()),
                     "paper": float(block["paper"].iloc[0])})
     return pd.DataFrame(out)
 
 
-def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
-    """The summary as a Markdown table: mean [95% interval] per cell, the paper's in brackets
-    (with more than 6 systems: the average and pooled columns only)."""
+def summary_markdown(summary: pd.DataFrame, systems: list[str], unit: str = "split",
+                     level: float = 0.95) -> str:
+    """The summary over the ``unit``s as a Markdown table: mean [interval at ``level``] per cell,
+    the paper's in brackets (with more than 6 systems: the average and pooled columns only)."""
     from .table1 import shown_systems
 
     all_systems, systems = list(systems), shown_systems(systems)
     names = METHOD_NAMES
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
     head = ["method (fidelity): metric",
-            *[f"Sys. {s}" if s.isdigit() else s.capitalize() for s in systems], "splits"]
+            *[system_label(s) if s.isdigit() else s.capitalize() for s in systems], f"{unit}s"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for (method, fidelity, metric), block in summary.groupby(["method", "fidelity", "metric"],
                                                             sort=False):
@@ -80,7 +91,8 @@ def summary_markdown(summary: pd.DataFrame, systems: list[str]) -> str:
         lines.append(f"| {names.get(method, method)}{fid}: {labels[metric]} | "
                      + " | ".join(cells) + f" | {n} |")
     paper = ", the paper's value in brackets" if summary["paper"].notna().any() else ""
-    lines += ["", f"Percent: mean over splits [Student-t 95% interval of the mean]{paper}."]
+    lines += ["", f"Percent: mean over {unit}s [Student-t {level_label(level)} interval of the "
+              f"mean]{paper}."]
     if len(systems) < len(all_systems):
         lines.append(f"The {len(all_systems) - len(systems)} systems' own columns are in "
                      "table1_summary.csv.")

@@ -273,9 +273,11 @@ def method_label(method: str, fidelity: str = "") -> str:
     return base
 
 
-def table1_intervals(rows, summary, unit: str = "split") -> plt.Figure:
-    """Each Table I cell over the splits (or fleets): the values of each, the mean and its 95%
-    interval, and the paper's value."""
+def table1_intervals(rows, summary, unit: str = "split", level: float = 0.95) -> plt.Figure:
+    """Each Table I cell over the splits (or fleets): the values of each, the mean and its
+    interval at ``level``, and the paper's value."""
+    from .evidence import level_label
+
     metrics = [("iterations_saved", "iterations saved [%]"),
                ("initial_motion", "initial-motion improvement [%]")]
     from .table1 import shown_systems
@@ -312,8 +314,8 @@ def table1_intervals(rows, summary, unit: str = "split") -> plt.Figure:
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=7, ncol=len(systems) + 1, loc="lower left")
     star = ", the paper's value (star)" if summary["paper"].notna().any() else ""
-    axes[0, 0].set_title(f"Table I over {unit}s: {unit} values (dots), mean and Student-t 95% "
-                         f"interval (bars){star}")
+    axes[0, 0].set_title(f"Table I over {unit}s: {unit} values (dots), mean and Student-t "
+                         f"{level_label(level)} interval (bars){star}")
     fig.tight_layout()
     return fig
 
@@ -342,8 +344,11 @@ def precision_curve(table) -> plt.Figure:
     return fig
 
 
-def training_fraction(table) -> plt.Figure:
-    """Table I's average (and system-1-alone) values against the training fraction."""
+def training_fraction(table, level: float = 0.95) -> plt.Figure:
+    """Table I's average (and system-1-alone) values against the training fraction, with the
+    intervals at ``level`` over the splits."""
+    from .evidence import level_label
+
     metrics = [("iterations_saved", "iterations saved [%]"),
                ("initial_motion", "initial-motion improvement [%]")]
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
@@ -360,14 +365,18 @@ def training_fraction(table) -> plt.Figure:
         ax.set_xlabel("training pairs [% of all pairs]")
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=6.5)
-    fig.suptitle("How much training data? Mean over splits and Student-t 95% interval")
+    fig.suptitle(f"How much training data? Mean over splits and Student-t {level_label(level)} "
+                 "interval")
     fig.tight_layout()
     return fig
 
 
-def prior_shift(table) -> plt.Figure:
+def prior_shift(table, level: float = 0.95) -> plt.Figure:
     """Iterations saved and initial motion (pooled) of the consistent network and of the
-    drive_model start for each drive prior, with the default's interval over the splits."""
+    drive_model start for each drive prior, with the default's interval (at ``level``) over the
+    splits."""
+    from .evidence import level_label
+
     metrics = [("iterations_saved", "iterations saved [%]"),
                ("initial_motion", "initial-motion improvement [%]")]
     settings = list(dict.fromkeys(table["setting"]))
@@ -381,7 +390,7 @@ def prior_shift(table) -> plt.Figure:
             default = block[block["default"]].iloc[0]
             ax.axhspan(default["splits_ci_low_pooled"], default["splits_ci_high_pooled"],
                        color=f"C{k}", alpha=0.15,
-                       label=f"default, 95% interval over splits ({start})")
+                       label=f"default, {level_label(level)} interval over splits ({start})")
         ax.axhline(0, color="0.3", lw=0.8)
         ax.set_xticks(range(len(settings)))
         ax.set_xticklabels(settings, rotation=20, ha="right", fontsize=8)
