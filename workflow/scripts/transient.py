@@ -10,7 +10,7 @@ import pandas as pd  # noqa: E402
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.study.credit import table_markdown, transient, transient_summary  # noqa: E402
-from hotstart.study.table1 import load_study_runs  # noqa: E402
+from hotstart.study.table1 import iterations, load_study_runs  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 pairs = [(d["system"], d["task"]) for d in params.split["validation"]]
@@ -19,10 +19,10 @@ nu_tolerance = float(params.nu_tolerance)
 rows = []
 for method, runs in (("benchmark", benchmark), *((m, hot[m]) for m in params.methods)):
     for (system, task), record in runs.items():
-        it = record["iterations_to_converge"]
         rows.append({"method": method, "system": system, "task": task,
-                     "iterations": it if it is not None else record["budget"] + 1,
-                     "converged": it is not None, **transient(record, nu_tolerance)})
+                     "iterations": iterations(record),
+                     "converged": record["iterations_to_converge"] is not None,
+                     **transient(record, nu_tolerance)})
 rows = pd.DataFrame(rows)
 write_atomic(out.rows, rows.to_csv(index=False, float_format="%.6g"))
 summary = transient_summary(rows)
