@@ -15,7 +15,7 @@ recorded run (default DIR: ``results/breakdown``):
   view, the system);
 - per stage (a group of rules): jobs, when it ran (first job start, last job end, seconds after
   the run's start, from the log's time stamps), the summed job seconds (benchmark files) and the
-  idle CPU share while it was the only stage running;
+  machine's idle CPU share over that window;
 - for the ILC jobs: the job time against the ``ILC run:`` time each job logs (start-up = job
   minus run), median and sum;
 - the main Snakemake process's CPU per finished job.
@@ -41,6 +41,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from stage_times import ILC_RULES, rule_of  # noqa: E402
+
 # The stages of the study and its evidence, by rule (the rest: "summaries").
 STAGES = {
     "build": ("build_solver", "build_rollout"),
@@ -50,7 +53,6 @@ STAGES = {
     "predictions": ("predict", "hybrid_predict"),
     "hot starts": ("hotstart_ilc",),
 }
-ILC_RULES = ("benchmark_ilc", "hotstart_ilc")
 STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
 JOB = re.compile(r"^(?:local)?rule (\w+):$")
 JOBID = re.compile(r"^\s+jobid: (\d+)$")
@@ -142,13 +144,11 @@ def benchmark_seconds(results: Path) -> pd.DataFrame:
     """Every benchmark file under ``results``: rule and job seconds."""
     rows = []
     for path in results.rglob("benchmarks/**/*.tsv"):
-        rel = path.relative_to(path.parents[0 if path.parent.name == "benchmarks" else 1])
-        rule = rel.parts[0] if len(rel.parts) > 1 else re.sub(
-            r"_(approximate|plant|consistent.*)$", "", path.stem)
+        folder = next(p for p in path.parents if p.name == "benchmarks")
         with path.open() as fh:
             fh.readline()
             first = fh.readline().split("\t")
-        rows.append({"rule": rule, "s": float(first[0])})
+        rows.append({"rule": rule_of(path.relative_to(folder)), "s": float(first[0])})
     return pd.DataFrame(rows, columns=["rule", "s"])
 
 

@@ -22,10 +22,13 @@ NETWORK_RULES = ("train_network", "learning_curve")
 
 
 def rule_of(rel: Path) -> str:
-    """The rule of a benchmark file: its folder, or its name without a fidelity suffix."""
+    """The rule of a benchmark file (relative to its benchmarks folder): its folder, or its name
+    without the fidelity (``train_network_consistent-lag2``: ``train_network``)."""
     if len(rel.parts) > 1:
         return rel.parts[0]
-    return re.sub(r"_(approximate|plant|consistent)$", "", rel.stem)
+    if rel.stem == "train_network_consistent_sim_only":
+        return "train_network_sim_only"
+    return re.sub(r"_(approximate|plant|consistent)(-[a-z0-9_]+)?$", "", rel.stem)
 
 
 def job_table(root: Path, evidence: bool = False) -> pd.DataFrame:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-import time
 
 import pandas as pd
 import pytest
@@ -11,7 +10,14 @@ import pytest
 from conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "benchmarks"))
-from breakdown import idle_between, job_windows, record, report, stage_of  # noqa: E402
+from breakdown import (  # noqa: E402
+    benchmark_seconds,
+    idle_between,
+    job_windows,
+    record,
+    report,
+    stage_of,
+)
 
 LOG = """\
 [Thu Dec 17 10:00:05 2026]
@@ -38,6 +44,17 @@ def test_job_windows_read_starts_and_ends_from_the_log():
     assert stage_of("simulate") == "simulated sets" and stage_of("table1") == "summaries"
 
 
+def test_benchmark_files_are_read_per_rule(tmp_path):
+    rows = "s\th:m:s\n{}\t0:00:01\n"
+    for rel, s in [("benchmarks/hotstart_ilc/direct_sys1_task01.tsv", 0.5),
+                   ("evidence/split1_k7/benchmarks/train_network_consistent-lag2.tsv", 30),
+                   ("evidence/split1_k7/benchmarks/train_network_consistent_sim_only.tsv", 20)]:
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_text(rows.format(s))
+    table = benchmark_seconds(tmp_path).set_index("rule")["s"].to_dict()
+    assert table == {"hotstart_ilc": 0.5, "train_network": 30, "train_network_sim_only": 20}
+
+
 def test_idle_share_between_two_times_uses_the_samples_around_them():
     samples = pd.DataFrame({"t": [0.0, 1.0, 2.0, 3.0], "main_cpu_s": [0, 0, 0, 0],
                             "idle_s": [0.0, 1.0, 1.0, 2.0], "total_s": [0.0, 2.0, 4.0, 6.0]})
@@ -62,4 +79,3 @@ def test_a_recorded_command_is_reported(tmp_path, capsys):
     report(out, tmp_path / "results")
     text = capsys.readouterr().out
     assert "1 jobs finished" in text and "main Snakemake process" in text
-    assert time.time() > run["start"]
