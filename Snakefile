@@ -13,6 +13,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/scheduling.smk"
 include: "workflow/rules/solvers.smk"
 include: "workflow/rules/benchmark.smk"
 include: "workflow/rules/direct.smk"

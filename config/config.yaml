@@ -208,7 +208,8 @@ network:
   real_weight: 10.0         # loss weight of a real training pair relative to a simulated sample
   holdout_fraction: 0.1     # of the simulated set, for the validation loss and learning curve
   seed: 2022
-  threads: 2
+  threads: 1                # torch threads of a network job: the same weights as with 2
+                            # (docs/performance.md), and two networks train side by side
 
 # The hot-started ILC runs (Sec. V): same budget and convergence rule as the benchmark.
 # "mean" is a diagnostic baseline that predicts the training pairs' mean p and theta_ref;

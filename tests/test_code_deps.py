@@ -14,11 +14,14 @@ RULES = sorted((ROOT / "workflow" / "rules").glob("*.smk"))
 
 
 def rule_blocks():
-    """(rule name, script file, modules listed in code=library(...)) of every script rule."""
+    """(rule name, script file, modules listed in code=library(...)) of every rule that runs a
+    rule script: from ``script:``, or from ``shell:`` as ``python {params.script}`` with
+    ``script=f"{SCRIPTS}/name.py"``."""
     for path in RULES:
         text = path.read_text()
         for block in re.split(r"(?m)^\s*rule\b", text)[1:]:
-            script = re.search(r'script:\s*\n\s*"\.\./scripts/(\w+)\.py"', block)
+            script = re.search(r'script:\s*\n\s*"\.\./scripts/(\w+)\.py"', block) or re.search(
+                SHELL_SCRIPT, block)
             if script is None:
                 continue
             name = re.match(r"\s*(\w+)?", block)[1] or re.search(r'f"(fig_\{\w+\})"', block)[1]
@@ -26,12 +29,36 @@ def rule_blocks():
             if listed is None:
                 yield name, script[1], None
                 continue
-            yield name, script[1], tuple(re.findall(r'"([\w.]+)"', listed[1]))
+            modules = re.sub(r'script="\w+"', "", listed[1])
+            yield name, script[1], tuple(re.findall(r'"([\w.]+)"', modules))
+
+
+SHELL_SCRIPT = (r'script=f"\{SCRIPTS\}/(\w+)\.py",'
+                r'(?=[\s\S]*shell:[^\n]*\n\s*"python \{params\.script\})')
+
+
+def shell_script_rules():
+    """(rule name, script, the script named in its code=library(..., script=...)) of every rule
+    that runs its rule script from ``shell:``."""
+    for path in RULES:
+        for block in re.split(r"(?m)^\s*rule\b", path.read_text())[1:]:
+            script = re.search(SHELL_SCRIPT, block)
+            if script is not None:
+                tracked = re.search(r'code=library\([^)]*script="(\w+)"', block)
+                yield re.match(r"\s*(\w+)", block)[1], script[1], tracked and tracked[1]
+
+
+# Library modules that are a job's entry point: what they import lazily is what the job runs.
+ENTRY_POINTS = ("study.ilc_job",)
 
 
 def script_imports(script: str) -> set[str]:
-    """Library modules a rule script imports (anywhere in the file, lazy imports included)."""
-    return file_imports(SCRIPTS / f"{script}.py", LIBRARY)
+    """Library modules a rule script imports (anywhere in the file, lazy imports included), and
+    those the entry points it imports import lazily."""
+    direct = file_imports(SCRIPTS / f"{script}.py", LIBRARY)
+    lazy = {m for name in direct if name in ENTRY_POINTS
+            for m in imports(LIBRARY, name, lazy=True)}
+    return direct | lazy
 
 
 BLOCKS = list(rule_blocks())
@@ -49,6 +76,14 @@ def test_code_params_cover_the_scripts_imports(rule, script, listed):
     assert listed is not None, f"rule {rule} has no code=library(...)"
     missing = script_imports(script) - set(module_closure(LIBRARY, listed))
     assert not missing, f"rule {rule}: {script}.py imports {sorted(missing)}, not in its code"
+
+
+def test_shell_rules_track_their_script():
+    """A ``shell:`` rule's script is not tracked by Snakemake: its code params must name it."""
+    rules = list(shell_script_rules())
+    assert {"benchmark_ilc", "hotstart_ilc"} <= {r[0] for r in rules}
+    for rule, script, tracked in rules:
+        assert tracked == script, f"rule {rule} runs {script}.py but its code names {tracked}"
 
 
 def test_the_scripts_imports_are_found():

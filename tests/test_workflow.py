@@ -97,6 +97,22 @@ def test_rerunning_one_pair_gives_identical_bytes(smoke):
     assert (smoke / target).read_bytes() == before
 
 
+def test_a_local_run_schedules_once_per_finished_job(smoke, tmp_path):
+    """Locally the workflow runs without Snakemake's job rate limiter (rules/scheduling.smk):
+    one scheduling round per finished job, where the limiter's re-evaluation timers add rounds
+    that grow with the jobs finished (benchmarks/scheduler_rounds.py)."""
+    root = tmp_path / "study"
+    shutil.copytree(smoke, root, symlinks=True)
+    targets = [str(p.relative_to(root)) for p in sorted((root / "results" / "benchmark").glob(
+        "sys*/task*.json"))]
+    out = snakemake(root, *targets, "--cores", "2", "--verbose", "--configfile",
+                    "config/smoke.yaml", "--forcerun", "benchmark_ilc")
+    jobs = job_counts(out.stdout + out.stderr)["total"]
+    rounds = (out.stdout + out.stderr).count("Ready jobs")
+    assert jobs == len(targets) == 12
+    assert rounds <= jobs + 2, f"{rounds} scheduling rounds for {jobs} jobs"
+
+
 FIGURE_RULES = {"fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc", "fig7_network",
                 "fig8_hotstart", "network_loss"}
 

@@ -9,6 +9,7 @@ rule benchmark_ilc:
         "{root}/logs/benchmark_ilc/sys{system}_task{task}.log",
     benchmark:
         "{root}/benchmarks/benchmark_ilc/sys{system}_task{task}.tsv"
+    priority: STAGE_PRIORITY["training data"]
     conda:
         STUDY_ENV
     threads: 1
@@ -26,10 +27,15 @@ rule benchmark_ilc:
             "study.runfile",
             "base.runtime",
             "control.codegen",
+            "study.ilc_job",
+            script="benchmark_ilc",
         ),
-        pair=benchmark_pair,
-    script:
-        "../scripts/benchmark_ilc.py"
+        pair=pair_json,
+        script=f"{SCRIPTS}/benchmark_ilc.py",
+    shell:  # no script preamble: the job's start-up is Python, numpy, casadi and the library
+        "python {params.script} --pair {params.pair:q} --control {input.control:q}"
+        " --correction {input.correction:q} --rollout {input.rollout:q} --output {output:q}"
+        " --threads {threads} 2> {log:q}"
 
 
 rule benchmark_dataset:
@@ -47,6 +53,7 @@ rule benchmark_dataset:
         "{root}/logs/benchmark_dataset.log",
     benchmark:
         "{root}/benchmarks/benchmark_dataset.tsv"
+    priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
     threads: 1

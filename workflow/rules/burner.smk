@@ -8,6 +8,7 @@ rule burner_run:
         "{root}/logs/burner_run/sys{system}.log",
     benchmark:
         "{root}/benchmarks/burner_run/sys{system}.tsv"
+    priority: STAGE_PRIORITY["training data"]
     conda:
         STUDY_ENV
     threads: 1
@@ -36,6 +37,7 @@ rule simulate:
         "{root}/logs/simulate/{fidelity}_shard{shard}.log",
     benchmark:
         "{root}/benchmarks/simulate/{fidelity}_shard{shard}.tsv"
+    priority: STAGE_PRIORITY["training data"]
     conda:
         STUDY_ENV
     threads: 1
@@ -72,6 +74,7 @@ rule train_network:
         "{study}/logs/train_network_{fidelity}.log",
     benchmark:
         "{study}/benchmarks/train_network_{fidelity}.tsv"
+    priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
     threads: config["network"]["threads"]
@@ -106,6 +109,7 @@ rule learning_curve:
         "results/logs/learning_curve.log",
     benchmark:
         "results/benchmarks/learning_curve.tsv"
+    priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
     threads: config["network"]["threads"]
@@ -140,6 +144,7 @@ rule train_network_sim_only:
         "{root}/logs/train_network_consistent_sim_only.log",
     benchmark:
         "{root}/benchmarks/train_network_consistent_sim_only.tsv"
+    priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
     threads: config["network"]["threads"]

@@ -1,5 +1,6 @@
 import functools
 import hashlib
+import json
 import os
 import re
 import sys
@@ -42,7 +43,8 @@ EXAMPLE_SYSTEM = int(config["example_system"])
 EXAMPLE_TASK = f"{example_task_number(config):02d}"
 # Relative to the working directory: absolute input paths would make a moved or copied study
 # rerun every job ("Set of input files has changed").
-LIBRARY = Path(os.path.relpath(Path(workflow.basedir) / "workflow" / "scripts" / "hotstart"))
+SCRIPTS = Path(os.path.relpath(Path(workflow.basedir) / "workflow" / "scripts"))
+LIBRARY = SCRIPTS / "hotstart"
 STUDY_ENV = "../envs/study.yaml"
 SPLIT = split_document(config)  # a pure function of the config: every job is planned up front
 EVIDENCE = config["evidence"]
@@ -156,6 +158,14 @@ def compile_priority(wildcards):
     return 10 * int(wildcards.substeps) + STEP_SIZE[step]
 
 
+# The order of the stages on a few cores: of the ready jobs, Snakemake starts those of highest
+# priority first. The compiles come first (compile_priority, 10 and above); then the long chain
+# to the networks' predictions: the training data (simulated shards, burner runs, benchmark runs),
+# the models, their predictions; the thousands of short hot-start ILC jobs (priority 0, like the
+# tables and figures) fill the cores around that chain instead of holding it back.
+STAGE_PRIORITY = {"training data": 3, "models": 2, "predictions": 1}
+
+
 def drive_solver(delay_ticks):
     """The compiled drive-aware control step of a drive delay (the consistent labels)."""
     return solver(f"drive_control_step_d{int(delay_ticks)}", config["simulator"]["ocp_substeps"])
@@ -195,13 +205,19 @@ def _digest(module):
 
 
 @functools.lru_cache(maxsize=None)
-def library(*modules):
+def library(*modules, script=None):
     """The library modules a job depends on, by content, as a ``params`` value: ``modules`` (the
     ones the rule's script imports, and those it imports lazily and uses) and everything they
     import, each with a digest of its source. A change to one of them reruns the job (Snakemake's
     params trigger). Content, not mtime, so a checkout or a copy that leaves the code as it was
-    reruns nothing; and thousands of ILC jobs plan without code files to look up and stat."""
-    return {m: _digest(m) for m in module_closure(LIBRARY, modules)}
+    reruns nothing; and thousands of ILC jobs plan without code files to look up and stat.
+    ``script``: the script a rule runs from its shell command (``workflow/scripts/{script}.py``),
+    which Snakemake does not track the way it tracks a ``script`` directive's file."""
+    digests = {m: _digest(m) for m in module_closure(LIBRARY, modules)}
+    if script is not None:
+        source = (SCRIPTS / f"{script}.py").read_bytes()
+        digests[f"scripts/{script}"] = hashlib.sha256(source).hexdigest()[:16]
+    return digests
 
 
 def benchmark_runs(wildcards):
@@ -306,6 +322,11 @@ def benchmark_pair(wildcards):
     return pair_config(
         root_config(wildcard_root(wildcards)), int(wildcards.system), int(wildcards.task)
     )
+
+
+def pair_json(wildcards):
+    """The pair config of one ILC run as JSON, for its ``shell:`` command (``--pair``)."""
+    return json.dumps(benchmark_pair(wildcards), separators=(",", ":"))
 
 
 # Hot-start studies. A study is one split of the pairs into training and validation pairs, with

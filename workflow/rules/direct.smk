@@ -7,6 +7,7 @@ rule fleet:
         "{root}/logs/fleet.log",
     benchmark:
         "{root}/benchmarks/fleet.tsv"
+    priority: STAGE_PRIORITY["training data"]
     conda:
         STUDY_ENV
     threads: 1
@@ -28,6 +29,7 @@ rule split:
         "{study}/logs/split.log",
     benchmark:
         "{study}/benchmarks/split.tsv"
+    priority: STAGE_PRIORITY["training data"]
     conda:
         STUDY_ENV
     threads: 1
@@ -52,6 +54,7 @@ rule train_forest:
         "{study}/logs/train_forest.log",
     benchmark:
         "{study}/benchmarks/train_forest.tsv"
+    priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
     threads: 1

@@ -207,6 +207,7 @@ rule hybrid_predict:
         "{study}/benchmarks/hybrid_predict/{part}_{method}.tsv"
     wildcard_constraints:
         part="p|theta",
+    priority: STAGE_PRIORITY["predictions"]
     conda:
         STUDY_ENV
     threads: 1

@@ -12,6 +12,7 @@ rule predict:
     wildcard_constraints:
         method=r"direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|mean|copy|oracle|segment[0-9.]+|transfer"
         + r"|drive_model(-[a-z0-9_]+)?|true_model",
+    priority: STAGE_PRIORITY["predictions"]
     conda:
         STUDY_ENV
     threads: 1
@@ -58,10 +59,16 @@ rule hotstart_ilc:
             "study.runfile",
             "base.runtime",
             "control.codegen",
+            "study.ilc_job",
+            script="hotstart_ilc",
         ),
-        pair=benchmark_pair,
-    script:
-        "../scripts/hotstart_ilc.py"
+        pair=pair_json,
+        script=f"{SCRIPTS}/hotstart_ilc.py",
+    shell:  # as benchmark_ilc
+        "python {params.script} {wildcards.method} --pair {params.pair:q}"
+        " --control {input.control:q} --correction {input.correction:q}"
+        " --rollout {input.rollout:q} --predictions {input.predictions:q} --output {output:q}"
+        " --threads {threads} 2> {log:q}"
 
 
 rule table1:

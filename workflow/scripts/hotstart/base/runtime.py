@@ -40,16 +40,24 @@ def redirect_log(path: str | os.PathLike) -> None:
 MODULES = {"scikit-learn": "sklearn"}  # import names that differ from the package names
 
 
-def package_versions() -> dict[str, str]:
-    """Versions of the study's packages that this process has imported (provenance).
+def package_versions(installed: tuple[str, ...] = ()) -> dict[str, str]:
+    """Versions of the study's packages that this process has imported (provenance), and of the
+    ``installed`` ones that ran it from outside without being imported (a ``shell:`` job's
+    Snakemake), in ``PACKAGES`` order.
 
     A package the process never imported cannot have shaped its results, and reading an imported
     module's version costs nothing (an installed-package lookup costs milliseconds each).
     """
+    unknown = set(installed) - set(PACKAGES)
+    if unknown:
+        raise KeyError(f"installed: not one of the study's packages: {sorted(unknown)}")
     out = {"python": platform.python_version()}
     for name in PACKAGES:
         module = sys.modules.get(MODULES.get(name, name))
         if module is None:
+            version = installed_version(name) if name in installed else None
+            if version is not None:
+                out[name] = version
             continue
         version = getattr(module, "__version__", None)
         if not version:  # rare: an installed-package lookup (importlib.metadata costs 11 ms)
@@ -58,6 +66,26 @@ def package_versions() -> dict[str, str]:
             version = metadata.version(name)
         out[name] = str(version)
     return out
+
+
+def installed_version(name: str) -> str | None:
+    """The ``__version__`` a package declares in its ``__init__.py``, read without importing it
+    (``import snakemake`` alone costs 0.2 s); None if it is not installed. A package that does
+    not declare it there is looked up in its installed metadata."""
+    import importlib.util
+    import re
+
+    spec = importlib.util.find_spec(MODULES.get(name, name))
+    if spec is None:
+        return None
+    if spec.origin and spec.origin.endswith("__init__.py"):
+        declared = re.search(r"""^__version__ = ["']([^"']+)["']""",
+                             Path(spec.origin).read_text(), re.M)
+        if declared:
+            return declared[1]
+    from importlib import metadata
+
+    return metadata.version(name)
 
 
 def config_hash(obj: object) -> str:

@@ -103,11 +103,12 @@ def converged_at(run: ILCRun, settings: ILCSettings) -> int | None:
                                   settings.nu_tolerance)
 
 
-def pair_record(pc: dict, run: ILCRun, method: str = "benchmark") -> dict:
-    """The run file content of a pair's ILC run."""
+def pair_record(pc: dict, run: ILCRun, method: str = "benchmark",
+                installed: tuple[str, ...] = ()) -> dict:
+    """The run file content of a pair's ILC run (``installed``: as ``runfile.run_record``)."""
     settings = ILCSettings.from_config(pc["ilc"])
     return run_record(run, system=pc["system"], task_number=pc["task_number"],
                       task=Task.from_dict(pc["task"]), method=method, n=int(pc["N"]),
                       dt=float(pc["dt"]), budget=settings.iterations,
                       iterations_to_converge=converged_at(run, settings), seed=pair_seed(pc),
-                      config_sha256=config_hash(pc))
+                      config_sha256=config_hash(pc), installed=installed)

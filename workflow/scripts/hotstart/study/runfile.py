@@ -21,8 +21,11 @@ def _floats(a) -> list[float]:
 
 def run_record(run: ILCRun, *, system: int, task_number: int, task: Task, method: str,
                n: int, dt: float, budget: int, iterations_to_converge: int | None,
-               seed: list[int], config_sha256: str) -> dict:
-    """The JSON-ready record of an ILC run: per-iteration lists plus summary and provenance."""
+               seed: list[int], config_sha256: str,
+               installed: tuple[str, ...] = ()) -> dict:
+    """The JSON-ready record of an ILC run: per-iteration lists plus summary and provenance
+    (``installed``: packages that ran the job from outside, as
+    ``base.runtime.package_versions`` takes them)."""
     its = run.iterations
     rec: dict = {
         "schema_version": SCHEMA_VERSION,
@@ -49,7 +52,7 @@ def run_record(run: ILCRun, *, system: int, task_number: int, task: Task, method
     rec["failed"] = bool(run.failed)
     rec["solves"] = run.solves
     rec["seed"] = [int(s) for s in seed]
-    rec["provenance"] = {"packages": package_versions(), "config_sha256": config_sha256}
+    rec["provenance"] = {"packages": package_versions(installed), "config_sha256": config_sha256}
     return rec
 
 

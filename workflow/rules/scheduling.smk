@@ -1,0 +1,27 @@
+# How Snakemake schedules this workflow's jobs locally: a workaround for its job rate limiter.
+# Included by the Snakefile, and by benchmarks/scheduler_rounds.py --lift (it needs nothing else).
+
+
+def lift_local_job_rate_limit(workflow):
+    """Start local jobs without Snakemake's job rate limiter (``--max-jobs-per-timespan``) when
+    it is at its default (100 jobs per second), which a run on one machine never reaches.
+
+    While the limiter is set, Snakemake 9.27 arms a timer at every scheduling round that runs the
+    scheduler again one timespan later; each of those rounds arms the next, and every finished
+    job starts one more such chain, so the rounds per second grow with the jobs finished, each
+    round going over every ready job. On the evidence (thousands of ILC jobs ready at once) the
+    main Snakemake process then takes a whole CPU (docs/performance.md, "Snakemake's own work").
+    Cluster runs keep the limiter (it spaces their submissions), and so do the Snakemake runs
+    inside cluster jobs (they run no hooks). Does nothing if the scheduler has no such limiter."""
+    scheduler = getattr(workflow, "scheduler", None)
+    limit = getattr(getattr(workflow, "scheduling_settings", None), "max_jobs_per_timespan", None)
+    if (
+        workflow.local_exec
+        and getattr(scheduler, "job_rate_limiter", None) is not None
+        and (getattr(limit, "max_jobs", None), getattr(limit, "timespan", None)) == (100, 1)
+    ):
+        scheduler.job_rate_limiter = None
+
+
+onstart:
+    lift_local_job_rate_limit(workflow)
