@@ -29,6 +29,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shlex
 import statistics
 import subprocess
 import sys
@@ -110,9 +111,10 @@ def record(command: list[str], out: Path, interval: float) -> int:
     thread.join()
     log.close()
     samples.close()
+    shown = shlex.join(command).replace("\t", "\\t").replace("\n", "\\n")  # one TSV field
     (out / "run.tsv").write_text(
         "start\twall_s\texit\tcores\tcommand\n"
-        f"{t0:.3f}\t{time.time() - t0:.2f}\t{code}\t{os.cpu_count()}\t{' '.join(command)}\n")
+        f"{t0:.3f}\t{time.time() - t0:.2f}\t{code}\t{os.cpu_count()}\t{shown}\n")
     return code
 
 
