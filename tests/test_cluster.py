@@ -13,6 +13,7 @@ them).
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import re
 import shutil
@@ -20,6 +21,7 @@ import signal
 import subprocess
 import threading
 import time
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -219,6 +221,26 @@ def test_a_group_jobs_members_run_side_by_side(batched_study):
             assert group.wall < total, (group, total)
 
 
+@contextlib.contextmanager
+def drained(cmd: list[str], root: Path) -> Iterator[tuple[subprocess.Popen, Callable[[], str]]]:
+    """A running command whose output a thread reads as it comes, as a terminal would.
+
+    An unread pipe fills (64 KiB) and blocks Snakemake's main thread in its log handler, which
+    swallows a KeyboardInterrupt (Snakemake 9.27 ``ColorizingTextHandler.emit``): a Ctrl-C test
+    must not test that. Yields the process and a function that returns its output so far."""
+    lines: list[str] = []
+    with subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True) as run:
+        reader = threading.Thread(target=lambda: lines.extend(run.stdout), daemon=True)
+        reader.start()
+        try:
+            yield run, lambda: "".join(lines)
+        finally:
+            if run.poll() is None:
+                run.kill()
+            reader.join(timeout=30)
+
+
 def test_a_job_killed_with_scancel_fails_the_run_and_a_rerun_finishes_it(batched_study, smoke):
     root, _, _, _ = batched_study
     # The hot-start runs as targets: Snakemake rebuilds a missing file it is asked for, not one
@@ -227,8 +249,7 @@ def test_a_job_killed_with_scancel_fails_the_run_and_a_rerun_finishes_it(batched
     cmd = ["timeout", "--foreground", "-s", "INT", "-k", "60", "300", "snakemake", *BATCHED,
            *targets, "--forcerun", "hotstart_ilc", *SMOKE]
     t0 = time.perf_counter()
-    with subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True) as run:
+    with drained(cmd, root) as (run, output):
         victim = None
         while victim is None and run.poll() is None and time.perf_counter() - t0 < 200:
             victim = next((j for j, state, name in squeue()
@@ -242,7 +263,8 @@ def test_a_job_killed_with_scancel_fails_the_run_and_a_rerun_finishes_it(batched
             time.sleep(0.2)
         time.sleep(0.5)  # its first members are under way
         subprocess.run(["scancel", victim], check=True, timeout=30)
-        log, _ = run.communicate(timeout=420)
+        run.wait(timeout=420)
+    log = output()
     elapsed = time.perf_counter() - t0
     assert run.returncode not in (0, 124), log[-3000:]  # failed, and not by the time limit
     # The group that failed is the one scancel killed: its members that had started.
@@ -267,8 +289,7 @@ def test_an_interrupted_batched_run_cancels_its_slurm_jobs(batched_study):
     cmd = ["timeout", "--foreground", "-s", "INT", "-k", "60", "300", "snakemake", *BATCHED,
            *targets, "--forcerun", "hotstart_ilc", "--seconds-between-status-checks", "10",
            *SMOKE]
-    with subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True) as run:
+    with drained(cmd, root) as (run, output):
         t0 = time.perf_counter()
         while run.poll() is None and time.perf_counter() - t0 < 200:
             if any(state == "RUNNING" and name.startswith("ilc_hotstart")
@@ -278,7 +299,8 @@ def test_an_interrupted_batched_run_cancels_its_slurm_jobs(batched_study):
         time.sleep(2)  # every group job submitted; its first status check is over
         run.send_signal(signal.SIGINT)  # Ctrl-C; timeout passes it on to Snakemake
         t1 = time.perf_counter()
-        log, _ = run.communicate(timeout=120)
+        run.wait(timeout=120)
+    log = output()
     stopped = time.perf_counter() - t1
     ids = external_ids(log)
     assert len(ids) >= 2 and run.returncode != 0, log[-3000:]
