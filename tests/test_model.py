@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from hotstart.control.model import CRANK_TERMS, ModelParams, energy, simulate, x_slider_np
+from hotstart.control.model import ModelParams, crank_terms, energy, simulate, x_slider_np
 
 
 def test_slider_position_at_dead_points():
@@ -18,7 +18,7 @@ def test_slider_stays_within_stroke():
 def test_inertia_positive_and_symmetric():
     mp = ModelParams().vector()
     theta = np.linspace(0, 2 * np.pi, 73)
-    j = np.array([float(CRANK_TERMS(t, mp)[0]) for t in theta])
+    j = np.array([float(crank_terms()(t, mp)[0]) for t in theta])
     assert j.min() > 0
     np.testing.assert_allclose(j, j[::-1], rtol=1e-12)  # J(theta) = J(2 pi - theta)
 

@@ -8,6 +8,7 @@ along -y; x_slider = l1 cos(theta) + l2 cos(phi) + l1 - l2 is 0 at theta = pi an
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass, fields
 
 import casadi as ca
@@ -84,8 +85,11 @@ def x_slider_np(theta: np.ndarray, l1: float = 0.05, l2: float = 0.3) -> np.ndar
     return l1 * np.cos(theta) + l2 * np.cos(phi) + l1 - l2
 
 
-def _crank_terms() -> ca.Function:
-    """Function (theta, mp) -> (J_crank, dJ_crank/dtheta, G, dx/dtheta), motor inertia excluded."""
+@functools.cache
+def crank_terms() -> ca.Function:
+    """Function (theta, mp) -> (J_crank, dJ_crank/dtheta, G, dx/dtheta), motor inertia excluded.
+
+    Built on first use, not at import: an ILC job loads compiled solvers and never needs it."""
     theta = ca.SX.sym("theta")
     mp = ca.SX.sym("mp", N_PARAMS)
     q = _unpack(mp)
@@ -115,16 +119,13 @@ def _crank_terms() -> ca.Function:
     )
 
 
-CRANK_TERMS = _crank_terms()
-
-
 def crank_torque(theta, omega, mp):
     """Crank-side inertia J_c and torque -1/2 J_c' w^2 - G - slider damping and friction.
 
     ``mp`` is the parameter vector or a mapping of its named entries.
     """
     q = _unpack(mp) if not isinstance(mp, dict) else mp
-    j_c, dj, grav, dx = CRANK_TERMS(theta, ca.vertcat(*[q[k] for k in ModelParams.names()]))
+    j_c, dj, grav, dx = crank_terms()(theta, ca.vertcat(*[q[k] for k in ModelParams.names()]))
     v = dx * omega
     friction = q["f_c"] * ca.tanh(v / q["eps_v"])
     torque = -0.5 * dj * omega**2 - grav - (q["b_s"] * v + friction) * dx
@@ -150,7 +151,7 @@ def energy() -> ca.Function:
     mp = ca.SX.sym("mp", N_PARAMS)
     q = _unpack(mp)
     theta, omega = x[0], x[1]
-    j_c, _, _, _ = CRANK_TERMS(theta, mp)
+    j_c, _, _, _ = crank_terms()(theta, mp)
     _, x_c = geometry(theta, q["l1"], q["l2"])
     g2y = 0.5 * q["l1"] * ca.sin(theta)
     potential = q["g"] * (q["m1"] * 0.5 * q["l1"] * ca.sin(theta) + q["m2"] * g2y)

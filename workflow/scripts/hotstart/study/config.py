@@ -138,7 +138,7 @@ def check_integration_steps(config: dict) -> None:
     """
     import numpy as np
 
-    from ..control.model import CRANK_TERMS
+    from ..control.model import crank_terms
 
     sim = config["simulation"]
     h = float(config["dt"]) / int(sim["ticks_per_sample"]) / int(sim["substeps_per_tick"])
@@ -150,7 +150,7 @@ def check_integration_steps(config: dict) -> None:
                 f"of {h:g} s (need T_lag >= 3 h; raise simulation/substeps_per_tick)")
         mech = {**entry["mechanics"], **entry["friction"], "k_t": entry["drive"]["k_t"]}
         params = ModelParams.from_dict(mech)
-        j_crank = float(CRANK_TERMS(np.pi, params.vector())[0])
+        j_crank = float(crank_terms()(np.pi, params.vector())[0])
         reduced = params.Jm * j_crank / (params.Jm + j_crank)
         omega = np.sqrt(float(entry["play"]["stiffness"]) / reduced)
         if omega * h > 2:

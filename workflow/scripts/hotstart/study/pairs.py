@@ -89,9 +89,12 @@ def run_pair(pc: dict, control: ControlStep, correction: CorrectionStep,
 
     ``plant``: the pair's machine (e.g. with a compiled rollout); built from ``pc`` if omitted.
     """
-    rng = np.random.default_rng(np.random.SeedSequence(pair_seed(pc)))
+    plant = plant or make_plant(pc)
+    rng = None  # a noise-free machine draws nothing (and the job skips importing numpy.random)
+    if plant.params.noise_std > 0:
+        rng = np.random.default_rng(np.random.SeedSequence(pair_seed(pc)))
     return run_ilc(Task.from_dict(pc["task"]), ModelParams.from_dict(pc["model"]),
-                   plant or make_plant(pc), control, correction,
+                   plant, control, correction,
                    ILCSettings.from_config(pc["ilc"]), init, rng, alpha0)
 
 
