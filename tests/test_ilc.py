@@ -85,6 +85,15 @@ def test_run_record_matches_schema_and_is_deterministic(example_benchmark, steps
     assert dumps(rec) == dumps(again)
 
 
+def test_a_noisy_machine_runs_from_its_pair_seeded_stream(config, steps, example_benchmark):
+    pc, quiet = example_benchmark
+    noisy = copy.deepcopy(pc)
+    noisy["machine"]["encoder"]["noise_std"] = 1e-4
+    first, again = (pair_record(noisy, run_pair(noisy, *steps)) for _ in range(2))
+    assert dumps(first) == dumps(again)  # the stream is seeded from the pair
+    assert first["theta"][0] != pair_record(pc, quiet)["theta"][0]
+
+
 def test_failed_solve_is_recorded_and_counted(config):
     bad = copy.deepcopy(config)
     bad["ilc"]["ipopt_max_iter"] = 1

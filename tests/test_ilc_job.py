@@ -44,6 +44,7 @@ def test_a_benchmark_job_refuses_predictions():
 def test_an_installed_package_is_named_without_being_imported():
     assert installed_version("snakemake") == snakemake_package.__version__
     assert installed_version("no_such_package_here") is None
+    assert installed_version("hotstart") is None  # importable, but no installed metadata
     code = ("import sys; sys.path.insert(0, 'workflow/scripts');"
             "from hotstart.base.runtime import package_versions;"
             "v = package_versions(('snakemake',));"

@@ -22,8 +22,12 @@ def job_counts(text: str) -> dict[str, int]:
 
 def test_dry_run_plans_one_job_per_pair(tmp_path):
     root = copy_workflow(tmp_path)
-    counts = job_counts(snakemake(root, "-n", "--cores", "2").stdout)
+    plan = snakemake(root, "-n", "--cores", "2").stdout
+    counts = job_counts(plan)
     assert counts["benchmark_ilc"] == 72
+    # An ILC job runs under the interpreter that runs Snakemake (as a script: job would).
+    python = re.search(r"Shell command: (\S+) workflow/scripts/benchmark_ilc\.py --pair", plan)
+    assert python and Path(python[1]).is_absolute() and Path(python[1]).exists(), plan[-2000:]
     assert counts["hotstart_ilc"] == 58 * 5  # direct, burner, mean, copy and oracle
     assert counts["build_solver"] == 3  # control (RK4 x1 and x2) and correction step
     assert counts["simulate"] == 4 and counts["predict"] == 5

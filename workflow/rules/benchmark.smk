@@ -33,7 +33,7 @@ rule benchmark_ilc:
         pair=pair_json,
         script=f"{SCRIPTS}/benchmark_ilc.py",
     shell:  # no script preamble: the job's start-up is Python, numpy, casadi and the library
-        "python {params.script} --pair {params.pair:q} --control {input.control:q}"
+        "{PYTHON} {params.script:q} --pair {params.pair:q} --control {input.control:q}"
         " --correction {input.correction:q} --rollout {input.rollout:q} --output {output:q}"
         " --threads {threads} 2> {log:q}"
 

@@ -3,9 +3,11 @@ import hashlib
 import json
 import os
 import re
+import shlex
 import sys
 from pathlib import Path
 
+from snakemake.settings.types import DeploymentMethod
 from snakemake.utils import validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
@@ -162,7 +164,10 @@ def compile_priority(wildcards):
 # priority first. The compiles come first (compile_priority, 10 and above); then the long chain
 # to the networks' predictions: the training data (simulated shards, burner runs, benchmark runs),
 # the models, their predictions; the thousands of short hot-start ILC jobs (priority 0, like the
-# tables and figures) fill the cores around that chain instead of holding it back.
+# tables and figures) fill the cores around that chain instead of holding it back. With more
+# ready jobs than the profile's scheduler-subsample (500), a round ranks a random 500 of them: a
+# ready job of a higher stage is in it with probability 500/N, so it waits a few rounds (a round
+# per finished job, several a second), not for the hot starts to end.
 STAGE_PRIORITY = {"training data": 3, "models": 2, "predictions": 1}
 
 
@@ -322,6 +327,16 @@ def benchmark_pair(wildcards):
     return pair_config(
         root_config(wildcard_root(wildcards)), int(wildcards.system), int(wildcards.task)
     )
+
+
+# The interpreter of the ILC rules' shell commands: the one running Snakemake, as a script: job
+# has it, or the deployed environment's "python" under --sdm conda or apptainer.
+PYTHON = (
+    "python"
+    if set(workflow.deployment_settings.deployment_method)
+    & {DeploymentMethod.CONDA, DeploymentMethod.APPTAINER}
+    else shlex.quote(sys.executable)
+)
 
 
 def pair_json(wildcards):

@@ -65,7 +65,7 @@ rule hotstart_ilc:
         pair=pair_json,
         script=f"{SCRIPTS}/hotstart_ilc.py",
     shell:  # as benchmark_ilc
-        "python {params.script} {wildcards.method} --pair {params.pair:q}"
+        "{PYTHON} {params.script:q} {wildcards.method} --pair {params.pair:q}"
         " --control {input.control:q} --correction {input.correction:q}"
         " --rollout {input.rollout:q} --predictions {input.predictions:q} --output {output:q}"
         " --threads {threads} 2> {log:q}"

@@ -12,14 +12,25 @@ def lift_local_job_rate_limit(workflow):
     round going over every ready job. On the evidence (thousands of ILC jobs ready at once) the
     main Snakemake process then takes a whole CPU (docs/performance.md, "Snakemake's own work").
     Cluster runs keep the limiter (it spaces their submissions), and so do the Snakemake runs
-    inside cluster jobs (they run no hooks). Does nothing if the scheduler has no such limiter."""
-    scheduler = getattr(workflow, "scheduler", None)
-    limit = getattr(getattr(workflow, "scheduling_settings", None), "max_jobs_per_timespan", None)
-    if (
-        workflow.local_exec
-        and getattr(scheduler, "job_rate_limiter", None) is not None
-        and (getattr(limit, "max_jobs", None), getattr(limit, "timespan", None)) == (100, 1)
-    ):
+    inside cluster jobs (they run no hooks); an explicit ``--max-jobs-per-timespan 100/1s`` is
+    the default and is lifted too. If this Snakemake lacks the attributes it sets, it says so
+    and leaves the limiter. (A workflow has one ``onstart:`` handler: this is it.)"""
+    if not workflow.local_exec:
+        return
+    try:
+        scheduler = workflow.scheduler
+        limit = workflow.scheduling_settings.max_jobs_per_timespan
+        default = limit is not None and (limit.max_jobs, limit.timespan) == (100, 1)
+        limited = scheduler.job_rate_limiter is not None
+    except AttributeError as exc:
+        from snakemake.logging import logger
+
+        logger.warning(
+            f"workflow/rules/scheduling.smk: this Snakemake has no {exc.name!r}; its job rate "
+            'limiter stays on (docs/performance.md, "Snakemake\'s own work")'
+        )
+        return
+    if default and limited:
         scheduler.job_rate_limiter = None
 
 

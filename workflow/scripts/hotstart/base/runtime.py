@@ -46,7 +46,8 @@ def package_versions(installed: tuple[str, ...] = ()) -> dict[str, str]:
     Snakemake), in ``PACKAGES`` order.
 
     A package the process never imported cannot have shaped its results, and reading an imported
-    module's version costs nothing (an installed-package lookup costs milliseconds each).
+    module's version costs nothing (an installed-package lookup costs milliseconds each). A name
+    in ``installed`` that is not one of ``PACKAGES`` raises KeyError.
     """
     unknown = set(installed) - set(PACKAGES)
     if unknown:
@@ -71,7 +72,7 @@ def package_versions(installed: tuple[str, ...] = ()) -> dict[str, str]:
 def installed_version(name: str) -> str | None:
     """The ``__version__`` a package declares in its ``__init__.py``, read without importing it
     (``import snakemake`` alone costs 0.2 s); None if it is not installed. A package that does
-    not declare it there is looked up in its installed metadata."""
+    not declare it there is looked up in its installed metadata (None if it has none)."""
     import importlib.util
     import re
 
@@ -85,7 +86,10 @@ def installed_version(name: str) -> str | None:
             return declared[1]
     from importlib import metadata
 
-    return metadata.version(name)
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:  # a module without installed metadata
+        return None
 
 
 def config_hash(obj: object) -> str:
