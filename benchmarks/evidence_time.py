@@ -24,7 +24,7 @@ import tempfile
 from pathlib import Path
 
 from breakdown import record, report
-from study_time import fresh_copy
+from study_time import fresh_copy, paired_ratios
 
 
 def one_run(work: Path, targets: list[str], rev: str | None) -> float:
@@ -72,11 +72,7 @@ def main() -> None:
         print(f"{label}: wall " + ", ".join(f"{v:.1f} s" for v in values)
               + f" (median {statistics.median(values):.1f} s)")
     if args.against is not None:
-        old, new = walls.values()
-        ratios = [b / a for a, b in zip(old, new, strict=True)]
-        print(f"this checkout / revision {args.against}, paired: "
-              + ", ".join(f"{r:.2f}" for r in ratios)
-              + f" (median {statistics.median(ratios):.2f})")
+        print(paired_ratios(walls, args.against))
 
 
 if __name__ == "__main__":

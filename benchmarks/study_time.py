@@ -68,6 +68,15 @@ def one_run(cores: int, everything: bool, rev: str | None = None) -> tuple[float
         return wall, figures(work / "results")
 
 
+def paired_ratios(walls: dict[str, list[float]], against: str) -> str:
+    """The paired wall-time ratios (this checkout / ``against``, run i against run i) and their
+    median, as one line; ``walls``: the revision's runs, then this checkout's."""
+    old, new = walls.values()
+    ratios = [b / a for a, b in zip(old, new, strict=True)]
+    return (f"this checkout / revision {against}, paired runs: "
+            + ", ".join(f"{r:.2f}" for r in ratios) + f" (median {statistics.median(ratios):.2f})")
+
+
 def summary(label: str, walls: list[float], runs: list[dict], cores: int,
             everything: bool) -> None:
     """Medians over the runs, beside their targets."""
@@ -105,11 +114,7 @@ def main() -> None:
     for label in builds:
         summary(label, walls[label], runs[label], args.cores, args.everything)
     if args.against is not None:
-        old, new = walls.values()
-        ratios = [b / a for a, b in zip(old, new, strict=True)]
-        print(f"\nwall time, this checkout / revision {args.against}, paired runs: "
-              + ", ".join(f"{r:.2f}" for r in ratios)
-              + f" (median {statistics.median(ratios):.2f})")
+        print("\nwall time, " + paired_ratios(walls, args.against))
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ RULES = sorted((ROOT / "workflow" / "rules").glob("*.smk"))
 
 def rule_blocks():
     """(rule name, script file, modules listed in code=library(...)) of every rule that runs a
-    rule script: from ``script:``, or from ``shell:`` as ``{PYTHON} {params.script:q}`` with
+    rule script: from ``script:``, or from ``shell:`` as ``{params.python} {params.script:q}`` with
     ``script=f"{SCRIPTS}/name.py"``."""
     for path in RULES:
         text = path.read_text()
@@ -34,7 +34,7 @@ def rule_blocks():
 
 
 SHELL_SCRIPT = (r'script=f"\{SCRIPTS\}/(\w+)\.py",'
-                r'(?=[\s\S]*shell:[^\n]*\n\s*"\{PYTHON\} \{params\.script:q\})')
+                r'(?=[\s\S]*shell:[^\n]*\n\s*"\{params\.python\} \{params\.script:q\})')
 
 
 def shell_script_rules():

@@ -31,9 +31,10 @@ rule benchmark_ilc:
             script="benchmark_ilc",
         ),
         pair=pair_json,
+        python=PYTHON,  # the interpreter (common.smk): provenance, as the packages are
         script=f"{SCRIPTS}/benchmark_ilc.py",
     shell:  # no script preamble: the job's start-up is Python, numpy, casadi and the library
-        "{PYTHON} {params.script:q} --pair {params.pair:q} --control {input.control:q}"
+        "{params.python} {params.script:q} --pair {params.pair:q} --control {input.control:q}"
         " --correction {input.correction:q} --rollout {input.rollout:q} --output {output:q}"
         " --threads {threads} 2> {log:q}"
 

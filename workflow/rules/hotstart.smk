@@ -63,9 +63,10 @@ rule hotstart_ilc:
             script="hotstart_ilc",
         ),
         pair=pair_json,
+        python=PYTHON,  # the interpreter (common.smk): provenance, as the packages are
         script=f"{SCRIPTS}/hotstart_ilc.py",
     shell:  # as benchmark_ilc
-        "{PYTHON} {params.script:q} {wildcards.method} --pair {params.pair:q}"
+        "{params.python} {params.script:q} {wildcards.method} --pair {params.pair:q}"
         " --control {input.control:q} --correction {input.correction:q}"
         " --rollout {input.rollout:q} --predictions {input.predictions:q} --output {output:q}"
         " --threads {threads} 2> {log:q}"
