@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 
@@ -19,7 +20,7 @@ def test_the_empty_jobs_workflow_plans_each_rule_per_job(tmp_path):
     assert out.returncode == 0, out.stderr[-2000:]
     for name in RULES:
         assert f"rule {name}:" in out.stdout + out.stderr
-    assert "total" in out.stdout and f"{4 * 3 + 1}" in out.stdout
+    assert re.search(r"^total\s+13$", out.stdout, re.M), out.stdout  # 4 rules x 3 jobs, all
 
 
 def test_job_seconds_reads_the_first_figure_of_each_file(tmp_path):

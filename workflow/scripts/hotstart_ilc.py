@@ -9,9 +9,7 @@ import sys
 import time
 
 started = time.time()  # the job's wall-clock start, logged at its end
-# The study's modules load from Python's bytecode cache (__pycache__, as Python's default is),
-# also where the environment turns writing it off (PYTHONDONTWRITEBYTECODE): thousands of ILC
-# jobs import them, and compiling them is a tenth of a job's start-up.
+# The study's modules from Python's bytecode cache, as in benchmark_ilc.py.
 sys.dont_write_bytecode = False
 
 from hotstart.study.ilc_job import run_job  # noqa: E402
