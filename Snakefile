@@ -23,6 +23,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/evidence.smk"
 include: "workflow/rules/credit_common.smk"
 include: "workflow/rules/credit.smk"
+include: "workflow/rules/difficulty.smk"
 
 
 rule all:

@@ -124,6 +124,18 @@ systems:
 fleet:
   machines: null
   seed: 2022
+  # How hard the fleet is, for the written machines above and drawn ones alike (docs/method.md,
+  # "How hard the machines are"). Each scale stretches every machine's distance from P-hat:
+  # mechanics (masses, inertias, damping), k_t and Coulomb friction about P-hat's values (no
+  # friction), play and drive lag about zero (P-hat has neither); extra_delay_ticks adds
+  # controller ticks to every drive's delay.
+  # Scales of 1 and no extra delay: the machines as written or drawn.
+  mismatch: {mechanics: 1.0, k_t: 1.0, friction: 1.0, play: 1.0, T_lag: 1.0, extra_delay_ticks: 0}
+  # Trial-to-trial variation of every machine, each kind drawn per trial from its own stream
+  # seeded [seed, system, task, iteration, kind]: white noise on the encoder angle [rad] and on
+  # the motor torque [N m] at every tick, a load torque on the motor constant over a trial
+  # [N m], a per-trial factor on the Coulomb friction (relative). 0: every trial the same.
+  variation: {encoder_std: 0.0, current_std: 0.0, load_std: 0.0, friction_std: 0.0}
   distribution:
     mechanics: {l1: [0.0498, 0.0502], l2: [0.2995, 0.3005], m1: [0.36, 0.46],
                 J1: [0.90e-4, 1.15e-4], m2: [0.54, 0.69], J2: [4.1e-3, 5.1e-3], m3: [0.85, 1.25],
@@ -256,3 +268,43 @@ evidence:
   rule_grid: {nu_tolerance: [0.01, 0.015, 0.02, 0.03], cost_tolerance: [0.02, 0.05, 0.10]}
   # Bootstrap intervals of the rank correlations (evidence_credit's consistency table).
   bootstrap: {samples: 2000, seed: 2022, level: 0.95}
+  # What slows the ILC down (evidence_benchmark_difficulty; docs/evidence.md): the benchmark
+  # alone, on this config's machines, at each setting of fleet/mismatch and fleet/variation
+  # below (a key not set is neutral: a scale of 1, no extra delay, no variation; not this
+  # config's own value). One property at a time, then together. Benchmark runs only: no hot
+  # start runs on these machines.
+  difficulty:
+    settings:
+      base: {}
+      mechanics_x2: {mismatch: {mechanics: 2.0}}
+      mechanics_x3: {mismatch: {mechanics: 3.0}}
+      k_t_x3: {mismatch: {k_t: 3.0}}
+      friction_x2: {mismatch: {friction: 2.0}}
+      friction_x3: {mismatch: {friction: 3.0}}
+      play_x2: {mismatch: {play: 2.0}}
+      play_x3: {mismatch: {play: 3.0}}
+      lag_x0.5: {mismatch: {T_lag: 0.5}}
+      lag_x1.1: {mismatch: {T_lag: 1.1}}
+      lag_x1.2: {mismatch: {T_lag: 1.2}}
+      lag_x1.3: {mismatch: {T_lag: 1.3}}
+      lag_x1.5: {mismatch: {T_lag: 1.5}}
+      lag_x2: {mismatch: {T_lag: 2.0}}
+      lag_x3: {mismatch: {T_lag: 3.0}}
+      delay_plus1: {mismatch: {extra_delay_ticks: 1}}
+      delay_plus2: {mismatch: {extra_delay_ticks: 2}}
+      all_x1.1: {mismatch: {mechanics: 1.1, k_t: 1.1, friction: 1.1, play: 1.1, T_lag: 1.1}}
+      all_x1.2: {mismatch: {mechanics: 1.2, k_t: 1.2, friction: 1.2, play: 1.2, T_lag: 1.2}}
+      all_x1.3: {mismatch: {mechanics: 1.3, k_t: 1.3, friction: 1.3, play: 1.3, T_lag: 1.3}}
+      all_x1.4: {mismatch: {mechanics: 1.4, k_t: 1.4, friction: 1.4, play: 1.4, T_lag: 1.4}}
+      all_x1.5: {mismatch: {mechanics: 1.5, k_t: 1.5, friction: 1.5, play: 1.5, T_lag: 1.5}}
+      all_x2: {mismatch: {mechanics: 2.0, k_t: 2.0, friction: 2.0, play: 2.0, T_lag: 2.0}}
+      encoder_2e-4: {variation: {encoder_std: 2.0e-4}}
+      encoder_1e-3: {variation: {encoder_std: 1.0e-3}}
+      current_0.1: {variation: {current_std: 0.1}}
+      current_0.3: {variation: {current_std: 0.3}}
+      load_0.1: {variation: {load_std: 0.1}}
+      load_0.3: {variation: {load_std: 0.3}}
+      friction_var_0.1: {variation: {friction_std: 0.1}}
+      friction_var_0.3: {variation: {friction_std: 0.3}}
+      rig_variation: {variation: {encoder_std: 2.0e-4, current_std: 0.1, load_std: 0.1,
+                                  friction_std: 0.1}}

@@ -92,15 +92,15 @@ def test_only_the_non_idealities_separate_plant_and_model(config):
     assert np.abs(mismatch.theta - model).max() > 10 * np.abs(exp.theta - model).max()
 
 
-def test_noise_needs_a_seeded_stream(machine):
+def test_noise_needs_a_trial_seed(machine):
     noisy = dataclasses.replace(machine, noise_std=1e-3)
     plant = Plant(noisy, N)
     tau, ref = np.zeros(N), np.full(N, np.pi)
-    with pytest.raises(ValueError, match="rng"):
+    with pytest.raises(ValueError, match="trial seed"):
         plant.run(tau, ref)
-    a = plant.run(tau, ref, np.random.default_rng(1)).theta
-    b = plant.run(tau, ref, np.random.default_rng(1)).theta
-    c = plant.run(tau, ref, np.random.default_rng(2)).theta
+    a = plant.run(tau, ref, [1, 1, 1, 1]).theta
+    b = plant.run(tau, ref, [1, 1, 1, 1]).theta
+    c = plant.run(tau, ref, [1, 1, 1, 2]).theta
     np.testing.assert_array_equal(a, b)
     assert not np.array_equal(a, c)
 

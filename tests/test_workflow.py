@@ -177,15 +177,19 @@ def test_copy_predictions_name_their_donors(smoke):
 
 
 FLEETS = 2  # the smoke config's generated fleets: study roots of their own, solvers shared
+SETTINGS = 32  # the difficulty settings (evidence/difficulty): study roots, benchmark runs only
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
     "study_table": 6 + FLEETS, "train_forest": 6 + FLEETS, "predict": 38 + 9 * FLEETS,
     "simulate": 6 + 6 * 2 + 2 * 2 * FLEETS,  # 6 priors, and each fleet's two fidelities
     "train_network": 10 + 6 + 2 * FLEETS, "train_network_sim_only": 1 + FLEETS,
-    "benchmark_ilc": 12 * (1 + FLEETS), "burner_run": 3 * (1 + FLEETS),
-    "benchmark_dataset": 1 + FLEETS,
+    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS), "burner_run": 3 * (1 + FLEETS),
+    "benchmark_dataset": 1 + FLEETS + SETTINGS, "fleet": SETTINGS,
+    "benchmark_difficulty": 1,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
-    "build_solver": 3 + 3, "build_rollout": 2 + 2,  # drive solvers and rollouts of delays 1, 2, 3
+    # drive solvers and rollouts of delays 1, 2, 3; the difficulty's rollouts of delay 4 and of
+    # a disturbed machine (its delay 3 is the priors' already)
+    "build_solver": 3 + 3, "build_rollout": 2 + 2 + 2,
     "hybrid_predict": 6, "hybrid_table": 1,
     "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,
     "prior_shift": 1, "fig_prior_shift": 1, "fleets_summary": 1, "credit_fleets": 1,

@@ -1,3 +1,4 @@
+import copy
 import functools
 import hashlib
 import json
@@ -20,8 +21,9 @@ from hotstart.learning.simulator import (  # noqa: E402
     rollout_structures,
     with_prior,
 )
-from hotstart.study.config import build_systems, check_config  # noqa: E402
+from hotstart.study.config import ConfigError, build_systems, check_config  # noqa: E402
 from hotstart.study.config import validate as validate_config  # noqa: E402
+from hotstart.study.difficulty import setting_config  # noqa: E402
 from hotstart.study.fleet import fleet_document, is_generated  # noqa: E402
 from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
@@ -33,9 +35,12 @@ from hotstart.study.pairs import (  # noqa: E402
 from hotstart.study.split import split_document  # noqa: E402
 
 validate(config, schema="../schemas/config.schema.yaml")
-if is_generated(config):  # a generated fleet replaces the hand-written systems
-    build_systems(config)
-    validate(config, schema="../schemas/config.schema.yaml")  # drawn machines, as if written
+RAW_CONFIG = copy.deepcopy(config)  # as written: the difficulty settings start from its machines
+# A generated fleet replaces the hand-written systems; either is then set to the fleet's
+# mismatch and variation (fleet/mismatch, fleet/variation), and validated as if written.
+build_systems(config)
+if config["systems"] != RAW_CONFIG["systems"]:
+    validate(config, schema="../schemas/config.schema.yaml")
 check_config(config)
 PAPER_FLEET = not is_generated(config)  # the paper's values stand beside its own machines only
 
@@ -58,6 +63,15 @@ EVIDENCE = config["evidence"]
 FLEETS = EVIDENCE["fleets"]
 FLEET_SEEDS = [int(s) for s in FLEETS["seeds"]]
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
+# Each setting of the benchmark's difficulty (evidence/difficulty) is a study root too,
+# results/evidence/difficulty/{setting}/: the config's machines as written (or drawn) at that
+# setting's fleet/mismatch and fleet/variation.
+DIFFICULTY = EVIDENCE["difficulty"]["settings"]
+
+
+def difficulty_root(name):
+    """The study root of the difficulty setting ``name``."""
+    return f"results/evidence/difficulty/{name}"
 
 
 def fleet_root(seed):
@@ -90,13 +104,25 @@ def fleet_config(seed):
 
 @functools.lru_cache(maxsize=None)
 def root_config(root):
-    """The config of a study root: the config itself for results/, else the fleet's, its
-    machines drawn and validated (schema, cross-key checks) like written ones."""
+    """The config of a study root: the config itself for results/, else the fleet's or the
+    difficulty setting's, its machines drawn or set and validated (schema, cross-key checks)
+    like written ones."""
     if root == "results":
         return config
+    m = re.fullmatch(r"results/evidence/difficulty/([^/]+)", root)
+    if m is not None and m[1] in DIFFICULTY:
+        cfg = setting_config(RAW_CONFIG, DIFFICULTY[m[1]])
+        try:
+            validate_config(cfg, SCHEMA)
+        except ConfigError as exc:
+            raise ConfigError(f"config key 'evidence/difficulty/settings/{m[1]}': {exc}") from None
+        return cfg
     m = re.fullmatch(r"results/evidence/fleets/fleet(\d+)", root)
     if m is None or int(m[1]) not in FLEET_SEEDS:
-        raise ValueError(f"not a study root: {root!r} (evidence/fleets/seeds: {FLEET_SEEDS})")
+        raise ValueError(
+            f"not a study root: {root!r} (evidence/fleets/seeds: {FLEET_SEEDS}; "
+            f"evidence/difficulty/settings: {list(DIFFICULTY)})"
+        )
     cfg = fleet_config(int(m[1]))
     validate_config(cfg, SCHEMA)
     return cfg
@@ -137,7 +163,7 @@ wildcard_constraints:
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+)?",
-    root=r"results(/evidence/fleets/fleet\d+)?",
+    root=r"results(/evidence/fleets/fleet\d+|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*)?",
     fidelity=r"approximate|plant|consistent(-[a-z0-9_]+)?",
     lam=r"[0-9.]+",
 
@@ -676,4 +702,6 @@ localrules:
     evidence_credit,
     evidence_priors,
     evidence_fleets,
+    benchmark_difficulty,
+    evidence_benchmark_difficulty,
     evidence_rules,

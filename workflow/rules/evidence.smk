@@ -283,7 +283,8 @@ rule evidence_fraction:
 
 rule evidence:
     """Everything of the evidence: precision curve, splits, fidelity check, fraction curve, the
-    hybrid diagnosis, and who earns the saving (credit, priors, fleets, the rule)."""
+    hybrid diagnosis, who earns the saving (credit, priors, fleets, the rule), and how hard the
+    benchmark is."""
     input:
         rules.evidence_precision.input,
         rules.evidence_splits.input,
@@ -300,3 +301,4 @@ rule evidence:
         "results/evidence/fleets_credit.md",
         expand("results/evidence/fleets_intervals.{ext}", ext=["png", "pdf"]),
         "results/evidence/rule_sensitivity.md",
+        "results/evidence/benchmark_difficulty.md",

@@ -74,6 +74,24 @@ $defs:
       b_m: {$ref: "#/$defs/nonnegative"}
       b_s: {$ref: "#/$defs/nonnegative"}
       g: {$ref: "#/$defs/nonnegative"}
+  mismatch:
+    type: object
+    additionalProperties: false
+    properties:
+      mechanics: {$ref: "#/$defs/positive", description: "masses, inertias, damping, lengths about P-hat's"}
+      k_t: {$ref: "#/$defs/positive", description: "torque constant about P-hat's 1"}
+      friction: {$ref: "#/$defs/positive", description: "Coulomb friction (P-hat: none)"}
+      play: {$ref: "#/$defs/positive", description: "play width (P-hat: none)"}
+      T_lag: {$ref: "#/$defs/positive", description: "drive torque lag (P-hat: none)"}
+      extra_delay_ticks: {type: integer, minimum: -20, maximum: 20, description: "controller ticks added to every drive's delay"}
+  variation:
+    type: object
+    additionalProperties: false
+    properties:
+      encoder_std: {$ref: "#/$defs/nonnegative", description: "angle noise before quantization, per tick [rad]"}
+      current_std: {$ref: "#/$defs/nonnegative", description: "white motor-torque noise per tick [N m]"}
+      load_std: {$ref: "#/$defs/nonnegative", description: "load torque, constant over a trial [N m]"}
+      friction_std: {$ref: "#/$defs/nonnegative", description: "relative per-trial factor on Coulomb friction"}
   system:
     type: object
     additionalProperties: false
@@ -121,6 +139,15 @@ $defs:
         properties:
           cpr: {type: integer, minimum: 4, description: "counts per revolution"}
           noise_std: {$ref: "#/$defs/nonnegative", description: "angle noise before quantization [rad]"}
+      variation:
+        type: object
+        additionalProperties: false
+        required: [current_std, load_std, friction_std]
+        description: "trial-to-trial variation besides the encoder noise (optional; none if absent)"
+        properties:
+          current_std: {$ref: "#/$defs/nonnegative", description: "white motor-torque noise per tick [N m]"}
+          load_std: {$ref: "#/$defs/nonnegative", description: "load torque, constant over a trial [N m]"}
+          friction_std: {$ref: "#/$defs/nonnegative", description: "relative per-trial factor on Coulomb friction"}
 required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems,
            fleet, split, forest, simulator, network, hotstart, evidence]
 properties:
@@ -189,13 +216,21 @@ properties:
     description: "a generated fleet; machines null: the hand-written systems"
     type: object
     additionalProperties: false
-    required: [machines, seed, distribution]
+    required: [machines, seed, mismatch, variation, distribution]
     properties:
       machines:
         type: [integer, "null"]
         minimum: 1
         description: "machines drawn (ids 1..machines); replaces systems when set"
       seed: {type: integer, minimum: 0}
+      mismatch:
+        allOf: [{$ref: "#/$defs/mismatch"}]
+        required: [mechanics, k_t, friction, play, T_lag, extra_delay_ticks]
+        description: "every machine's distance from P-hat, scaled (1: as written or drawn)"
+      variation:
+        allOf: [{$ref: "#/$defs/variation"}]
+        required: [encoder_std, current_std, load_std, friction_std]
+        description: "trial-to-trial variation of every machine (0: every trial the same)"
       distribution:
         type: object
         additionalProperties: false
@@ -330,7 +365,8 @@ properties:
     type: object
     additionalProperties: false
     required: [split_seeds, fidelities, precision_lams, fraction_tasks, fraction_splits,
-               fidelity_machines, level, credit_methods, priors, fleets, rule_grid, bootstrap]
+               fidelity_machines, level, credit_methods, priors, fleets, rule_grid, bootstrap,
+               difficulty]
     properties:
       split_seeds:
         type: array
@@ -384,6 +420,22 @@ properties:
             items: {type: integer, minimum: 0}
             uniqueItems: true
             description: "one generated fleet per seed (fleet, split, network and simulator)"
+      difficulty:
+        type: object
+        additionalProperties: false
+        required: [settings]
+        properties:
+          settings:
+            type: object
+            minProperties: 1
+            propertyNames: {pattern: "^[a-z0-9][a-z0-9_.+-]*$"}
+            description: "fleet/mismatch and fleet/variation per setting (unset keys neutral)"
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              properties:
+                mismatch: {$ref: "#/$defs/mismatch"}
+                variation: {$ref: "#/$defs/variation"}
       rule_grid:
         type: object
         additionalProperties: false

@@ -20,7 +20,8 @@ reference = Task.from_dict(snakemake.params.reference_task)  # noqa: F821
 control = ControlStep(int(pc["N"]), float(pc["dt"]), int(pc["ilc"]["model_substeps"]),
                       library=snakemake.input.control)  # noqa: F821
 p, theta_ref = default_parameters(control, ModelParams.from_dict(pc["model"]), reference)
-rng = np.random.default_rng(np.random.SeedSequence([int(pc["seed"]), int(pc["system"]), 0]))
-x = burner_run(make_plant(pc), p, theta_ref, reference, rng)
+# The burner run is trial [seed, system, 0, 0]: task 0, iteration 0, apart from every ILC trial.
+x = burner_run(make_plant(pc), p, theta_ref, reference,
+               [int(pc["seed"]), int(pc["system"]), 0, 0])
 table = pd.DataFrame({"k": np.arange(1, x.size + 1), "x_slider": x})
 write_atomic(snakemake.output[0], table.to_csv(index=False))  # noqa: F821

@@ -111,7 +111,7 @@ class ILCRun:
 def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
             correction: CorrectionStep, settings: ILCSettings,
             init: tuple[np.ndarray, np.ndarray] | None = None,
-            rng: np.random.Generator | None = None,
+            seed: list[int] | None = None,
             alpha0: np.ndarray | None = None) -> ILCRun:
     """Run ``settings.iterations`` ILC iterations of ``task`` on ``plant``.
 
@@ -120,6 +120,9 @@ def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
     with (zero by default); the first correction step starts from it and is pulled toward it,
     as every later one is toward its predecessor. A solve that still fails after its retry ends
     the run: its status is recorded and ``failed`` is set; the iterations done so far are kept.
+    ``seed``: the run's seed; iteration i is the trial [*seed, i] of a machine that varies from
+    trial to trial, so every run of a pair (benchmark or hot start) meets the same variation at
+    the same iteration.
     """
     n = control.n
     run = ILCRun()
@@ -154,7 +157,8 @@ def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
                 run.failed = True
                 return run
             p, theta_ref, warm = sol.p, sol.theta_ref, sol.warm
-        exp = plant.run(tau_from_p(p, task, n), theta_ref, rng)
+        trial = None if seed is None else [*seed, i]
+        exp = plant.run(tau_from_p(p, task, n), theta_ref, trial)
         nu = constraint_violation(exp.theta, exp.x_slider, task)
         e, j = cost(exp.tau, nu, settings.gamma)
         run.iterations.append(Iteration(p=np.asarray(p, dtype=float), theta_ref=theta_ref,

@@ -16,10 +16,18 @@ and speed, torque produced by the drive. The play is a dead zone of width ``play
 motor-crank angle difference with contact stiffness ``k_play`` and damping ``c_play``; the contact
 only pushes. The encoder reads the motor angle; the measured x_slider is that angle through the
 nominal geometry, as on the rig, which measures nothing else.
+
+Trial-to-trial variation (all zero by default: every trial of a machine is then the same): white
+noise on the encoder reading and on the drive's motor torque (current noise) at every tick, a load
+torque on the motor shaft that is constant over a trial and drawn anew for each, and a factor on
+the Coulomb friction drawn anew for each trial. Current noise and load act on the motor shaft,
+on the drive's side of the play. A trial draws them from its own seed
+(``Plant.run``), each kind from its own stream, so turning one on leaves the others' draws alone.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass, fields
 
@@ -30,6 +38,8 @@ from .codegen import compile_c
 from .model import ModelParams, crank_torque, x_slider_np
 
 DRIVE_KEYS = ("play", "k_play", "c_play", "T_lag", "Kp", "Ki", "Kd", "cpr", "noise_std")
+# The kinds of trial-to-trial variation, in the order of their streams (``Plant.run``).
+VARIATION = ("noise_std", "current_std", "load_std", "friction_std")
 
 
 @dataclass(frozen=True)
@@ -38,6 +48,10 @@ class PlantParams:
 
     ``play = 0`` makes motor and crank one rigid body, ``T_lag = 0`` a drive without lag and
     ``cpr = 0`` an encoder without quantization: each drops that non-ideality from the model.
+    The trial-to-trial variation (``VARIATION``): ``noise_std`` on the encoder angle [rad] and
+    ``current_std`` on the motor torque [N m], per tick; ``load_std`` [N m], the standard
+    deviation of a load torque constant over a trial; ``friction_std``, the relative standard
+    deviation of a per-trial factor on both Coulomb frictions.
     """
 
     model: ModelParams
@@ -51,10 +65,24 @@ class PlantParams:
     Kd: float
     cpr: int
     noise_std: float = 0.0
+    current_std: float = 0.0
+    load_std: float = 0.0
+    friction_std: float = 0.0
+
+    @property
+    def varies(self) -> bool:
+        """Whether one trial differs from the next (any variation above zero)."""
+        return any(getattr(self, k) > 0 for k in VARIATION)
+
+    @property
+    def disturbed(self) -> bool:
+        """Whether a torque disturbance acts on the motor (current noise or a load)."""
+        return self.current_std > 0 or self.load_std > 0
 
     @classmethod
     def from_config(cls, d: dict) -> PlantParams:
-        """Build from a ``systems`` entry of the config (mechanics, friction, drive, ...)."""
+        """Build from a ``systems`` entry of the config (mechanics, friction, drive, ...; the
+        optional ``variation`` part: current_std, load_std, friction_std)."""
         mech = dict(d["mechanics"])
         mech.update(d["friction"])
         mech["k_t"] = d["drive"]["k_t"]
@@ -70,6 +98,7 @@ class PlantParams:
             Kd=float(d["pid"]["Kd"]),
             cpr=int(d["encoder"]["cpr"]),
             noise_std=float(d["encoder"]["noise_std"]),
+            **{k: float(v) for k, v in d.get("variation", {}).items()},
         )
 
     def vector(self) -> np.ndarray:
@@ -96,23 +125,27 @@ class Experiment:
     ticks: dict
 
 
-def _continuous(play: bool, lag: bool) -> ca.Function:
+def _continuous(play: bool, lag: bool, disturbed: bool = False) -> ca.Function:
     """ODE of the mechanics (two bodies with play, or one rigid body) and the drive lag.
 
     State: [theta_m, omega_m, theta_c, omega_c] with play, else [theta, omega]; then tau_m if the
-    drive has a lag (else the drive's torque is k_t u at once).
+    drive has a lag (else the drive's torque is k_t u at once). ``disturbed``: a last input, a
+    torque on the motor shaft besides the drive's (current noise and load).
     """
     n_model = len(ModelParams.names())
     nx = (4 if play else 2) + (1 if lag else 0)
     z = ca.SX.sym("z", nx)
     u = ca.SX.sym("u")  # torque command reaching the drive
     pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
+    w = ca.SX.sym("w") if disturbed else None
     mp = pp[:n_model]
     q = {k: mp[i] for i, k in enumerate(ModelParams.names())}
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
     tau_m = z[nx - 1] if lag else q["k_t"] * u
     theta_m, omega_m = z[0], z[1]
     motor = tau_m - q["b_m"] * omega_m - q["tau_c"] * ca.tanh(omega_m / q["eps_omega"])
+    if disturbed:
+        motor = motor + w
     if play:
         theta_c, omega_c = z[2], z[3]
         gap = theta_m - theta_c
@@ -127,22 +160,25 @@ def _continuous(play: bool, lag: bool) -> ca.Function:
         rates = [omega_m, (motor + torque) / (q["Jm"] + j_c)]
     if lag:
         rates.append((q["k_t"] * u - z[nx - 1]) / d["T_lag"])
-    return ca.Function("plant_ode", [z, u, pp], [ca.vertcat(*rates), tau_m])
+    inputs = [z, u, pp] + ([w] if disturbed else [])
+    return ca.Function("plant_ode", inputs, [ca.vertcat(*rates), tau_m])
 
 
 def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = True,
-                  lag: bool = True, quantize: bool = True) -> ca.Function:
+                  lag: bool = True, quantize: bool = True, disturbed: bool = False) -> ca.Function:
     """One controller tick: encoder, PID, delay line, then the plant over ``tick`` seconds.
 
     The structure flags drop a non-ideality from the model altogether (the simulator of the
-    burner-run approach has neither play, lag nor quantization).
+    burner-run approach has neither play, lag nor quantization); ``disturbed`` adds a fourth
+    input, a torque on the motor shaft held over the tick.
     """
     n_model = len(ModelParams.names())
-    ode = _continuous(play, lag)
+    ode = _continuous(play, lag, disturbed)
     nx = ode.size1_in(0)
     nz = nx + 2 + delay_ticks  # continuous, PID integral, previous error, delay line
     z = ca.SX.sym("z", nz)
-    inp = ca.SX.sym("in", 3)  # tau_ff, theta_ref, angle noise
+    inp = ca.SX.sym("in", 4 if disturbed else 3)  # tau_ff, theta_ref, angle noise[, torque]
+    extra = [inp[3]] if disturbed else []
     pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
     if quantize:
@@ -161,13 +197,13 @@ def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = Tru
         u_drive = u_cmd
         line = ca.SX(0, 1)
     x = z[:nx]
-    tau_m = ode(x, u_drive, pp)[1]
+    tau_m = ode(x, u_drive, pp, *extra)[1]
     h = tick / substeps
     for _ in range(substeps):
-        k1 = ode(x, u_drive, pp)[0]
-        k2 = ode(x + h / 2 * k1, u_drive, pp)[0]
-        k3 = ode(x + h / 2 * k2, u_drive, pp)[0]
-        k4 = ode(x + h * k3, u_drive, pp)[0]
+        k1 = ode(x, u_drive, pp, *extra)[0]
+        k2 = ode(x + h / 2 * k1, u_drive, pp, *extra)[0]
+        k3 = ode(x + h / 2 * k2, u_drive, pp, *extra)[0]
+        k4 = ode(x + h * k3, u_drive, pp, *extra)[0]
         x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     z_next = ca.vertcat(x, e_int, err, line)
     theta_c = z[2] if play else z[0]
@@ -179,7 +215,8 @@ def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = Tru
 class Structure:
     """What a rollout's code depends on besides the horizon: the parameters are call-time inputs.
 
-    ``key`` names it in file names, e.g. ``d2_k10_play_lag_enc`` (``rigid`` without the three).
+    ``key`` names it in file names, e.g. ``d2_k10_play_lag_enc`` (``rigid`` without the three;
+    ``_dist`` when a torque disturbance acts).
     """
 
     delay_ticks: int
@@ -187,13 +224,14 @@ class Structure:
     play: bool
     lag: bool
     quantize: bool
+    disturbed: bool = False
 
-    FLAGS = ("play", "lag", "enc")
+    FLAGS = ("play", "lag", "enc", "dist")
 
     @property
     def key(self) -> str:
-        flags = [f for f, on in zip(self.FLAGS, (self.play, self.lag, self.quantize),
-                                    strict=True) if on]
+        flags = [f for f, on in zip(self.FLAGS, (self.play, self.lag, self.quantize,
+                                                 self.disturbed), strict=True) if on]
         return f"d{self.delay_ticks}_k{self.substeps}_{'_'.join(flags) or 'rigid'}"
 
     @property
@@ -213,7 +251,7 @@ class Structure:
             if flags - set(cls.FLAGS) or not parts[2:]:
                 raise ValueError
             return cls(int(parts[0][1:]), int(parts[1][1:]), "play" in flags, "lag" in flags,
-                       "enc" in flags)
+                       "enc" in flags, "dist" in flags)
         except (IndexError, ValueError):
             raise ValueError(
                 f"not a plant structure key: {key!r} (e.g. 'd2_k10_play_lag_enc')") from None
@@ -222,7 +260,7 @@ class Structure:
     def of(cls, params: PlantParams, substeps: int) -> Structure:
         """The structure of machine ``params`` simulated with ``substeps`` RK4 steps per tick."""
         return cls(int(params.delay_ticks), int(substeps), params.play > 0, params.T_lag > 0,
-                   params.cpr > 0)
+                   params.cpr > 0, params.disturbed)
 
 
 @functools.lru_cache(maxsize=16)
@@ -233,8 +271,8 @@ def rollout_function(structure: Structure, tick: float, n_ticks: int) -> ca.Func
     simulator's virtual machines and the fleet share a few of these.
     """
     s = structure
-    return tick_function(s.delay_ticks, tick, s.substeps, s.play, s.lag, s.quantize).mapaccum(
-        "rollout", n_ticks)
+    return tick_function(s.delay_ticks, tick, s.substeps, s.play, s.lag, s.quantize,
+                         s.disturbed).mapaccum("rollout", n_ticks)
 
 
 def compile_rollout(structure: Structure, library: str, tick: float, n_ticks: int,
@@ -270,8 +308,9 @@ class Plant:
             self._roll = rollout_function(self.structure, dt / ticks_per_sample, n_ticks)
         else:
             self._roll = ca.external("rollout", str(library))
-            if (self._roll.size1_in(0), self._roll.size2_in(1)) != (self.structure.state_size,
-                                                                     n_ticks):
+            inputs = 4 if self.structure.disturbed else 3
+            if (self._roll.size1_in(0), self._roll.size1_in(1), self._roll.size2_in(1)) != (
+                    self.structure.state_size, inputs, n_ticks):
                 raise ValueError(f"{library}: compiled for another plant structure or horizon "
                                  f"than {self.structure.key} with {n_ticks} ticks")
         self._nz = self._roll.size1_in(0)
@@ -299,27 +338,67 @@ class Plant:
         return np.interp(t_ticks, np.arange(self.n), theta_ref)
 
     def run_ticks(self, tau_ff_ticks: np.ndarray, theta_ref_ticks: np.ndarray,
-                  noise_ticks: np.ndarray | None = None) -> dict[str, np.ndarray]:
-        """Tick-level signals (values at the start of each tick) for tick-level inputs."""
+                  noise_ticks: np.ndarray | None = None, torque_ticks: np.ndarray | None = None,
+                  params: np.ndarray | None = None) -> dict[str, np.ndarray]:
+        """Tick-level signals (values at the start of each tick) for tick-level inputs.
+
+        ``noise_ticks``: added to the encoder angle; ``torque_ticks``: a torque on the motor
+        shaft (a disturbed structure only); ``params``: this trial's parameter vector
+        (``PlantParams.vector``), the machine's by default."""
         nt = self.n * self.tps
         noise = np.zeros(nt) if noise_ticks is None else np.asarray(noise_ticks, dtype=float)
-        inp = np.vstack([tau_ff_ticks, theta_ref_ticks, noise])
-        _, out = self._roll(self.initial_state(float(theta_ref_ticks[0])), inp, self._pv)
+        rows = [tau_ff_ticks, theta_ref_ticks, noise]
+        if self.structure.disturbed:
+            rows.append(np.zeros(nt) if torque_ticks is None else torque_ticks)
+        elif torque_ticks is not None:
+            raise ValueError(f"a torque disturbance needs a disturbed plant structure, not "
+                             f"{self.structure.key}")
+        pv = self._pv if params is None else params
+        _, out = self._roll(self.initial_state(float(theta_ref_ticks[0])), np.vstack(rows), pv)
         out = np.array(out)
         return {k: out[i].copy() for i, k in enumerate(self.OUTPUTS)}
 
+    def trial_inputs(self, seed: list[int] | None) -> dict:
+        """This trial's draws of the machine's variation (``run_ticks`` keywords): kind k of
+        ``VARIATION`` from the stream SeedSequence([*seed, k]); {} for a machine that does not
+        vary. ValueError when it varies and ``seed`` is None."""
+        prm = self.params
+        if not prm.varies:
+            return {}
+        if seed is None:
+            raise ValueError("a machine with trial-to-trial variation needs a trial seed")
+        nt = self.n * self.tps
+
+        def stream(kind: str) -> np.random.Generator:
+            entropy = [int(x) for x in seed] + [VARIATION.index(kind)]
+            return np.random.default_rng(np.random.SeedSequence(entropy))
+
+        out: dict = {}
+        if prm.noise_std > 0:
+            out["noise_ticks"] = stream("noise_std").normal(0.0, prm.noise_std, nt)
+        if prm.disturbed:
+            torque = np.zeros(nt)
+            if prm.current_std > 0:
+                torque += stream("current_std").normal(0.0, prm.current_std, nt)
+            if prm.load_std > 0:
+                torque += stream("load_std").normal(0.0, prm.load_std)
+            out["torque_ticks"] = torque
+        if prm.friction_std > 0:
+            factor = max(0.0, 1.0 + prm.friction_std * stream("friction_std").standard_normal())
+            model = prm.model
+            trial = dataclasses.replace(model, tau_c=model.tau_c * factor,
+                                        f_c=model.f_c * factor)
+            out["params"] = dataclasses.replace(prm, model=trial).vector()
+        return out
+
     def run(self, tau_ff: np.ndarray, theta_ref: np.ndarray,
-            rng: np.random.Generator | None = None) -> Experiment:
-        """One experiment: tau_ff and theta_ref (N samples), held over each sample's ticks."""
+            seed: list[int] | None = None) -> Experiment:
+        """One experiment (trial): tau_ff and theta_ref (N samples), held over each sample's
+        ticks. ``seed``: the trial's seed, needed when the machine varies (``trial_inputs``)."""
         tau_ff = np.asarray(tau_ff, dtype=float)
         theta_ref = np.asarray(theta_ref, dtype=float)
-        nt = self.n * self.tps
-        noise = None
-        if self.params.noise_std > 0:
-            if rng is None:
-                raise ValueError("noise_std > 0 needs a seeded rng")
-            noise = rng.normal(0.0, self.params.noise_std, nt)
-        sig = self.run_ticks(np.repeat(tau_ff, self.tps), self.reference_ticks(theta_ref), noise)
+        sig = self.run_ticks(np.repeat(tau_ff, self.tps), self.reference_ticks(theta_ref),
+                             **self.trial_inputs(seed))
         theta = sig["theta_enc"][:: self.tps]
         tau = sig["u_cmd"].reshape(self.n, self.tps).mean(axis=1)
         crank = sig["theta_crank"][:: self.tps]

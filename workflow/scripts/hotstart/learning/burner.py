@@ -25,7 +25,8 @@ def default_parameters(control: ControlStep, model: ModelParams,
 
 
 def burner_run(plant: Plant, p: np.ndarray, theta_ref: np.ndarray, reference_task: Task,
-               rng: np.random.Generator | None = None) -> np.ndarray:
-    """B_m: the measured x_slider of ``plant`` under the default parameters (p, theta_ref)."""
+               seed: list[int] | None = None) -> np.ndarray:
+    """B_m: the measured x_slider of ``plant`` under the default parameters (p, theta_ref);
+    ``seed``: the trial's seed (``Plant.run``)."""
     tau_ff = tau_from_p(p, reference_task, plant.n)
-    return plant.run(tau_ff, theta_ref, rng).x_slider
+    return plant.run(tau_ff, theta_ref, seed).x_slider

@@ -8,7 +8,7 @@ import yaml
 
 from ..control.model import ModelParams
 from ..control.tasks import Task
-from .fleet import check_distribution, draw_fleet, is_generated
+from .fleet import check_difficulty, check_distribution, draw_fleet, hardened_systems, is_generated
 
 
 class ConfigError(ValueError):
@@ -170,18 +170,25 @@ def check_fleet_distribution(config: dict) -> None:
 
 
 def build_systems(config: dict) -> None:
-    """Replace ``systems`` by the generated fleet when ``fleet/machines`` is set (in place)."""
+    """Resolve ``systems`` in place: the generated fleet when ``fleet/machines`` is set, then
+    every machine at the fleet's mismatch and variation (``fleet.hardened_systems``; unchanged at
+    scales of 1 and no variation). Once per config: a second call on resolved written systems
+    would stretch their mismatch again."""
     if is_generated(config):
         check_fleet_distribution(config)
         config["systems"] = draw_fleet(config)
+    bad = check_difficulty(config)
+    if bad:
+        key, reason = bad[0]
+        raise ConfigError(f"config key '{key}': {reason}")
+    config["systems"] = hardened_systems(config)
 
 
 def validate(config: dict, schema_path: str | Path) -> None:
-    """Schema validation, the generated fleet if any (validated like written systems), then the
-    cross-field checks. Builds the fleet's ``systems`` in place."""
+    """Schema validation, the resolved systems (validated like written ones), then the
+    cross-field checks. Builds the ``systems`` in place (``build_systems``)."""
     schema = load_schema(schema_path)
     validate_schema(config, schema)
-    if is_generated(config):
-        build_systems(config)
-        validate_schema(config, schema)
+    build_systems(config)
+    validate_schema(config, schema)
     check_config(config)

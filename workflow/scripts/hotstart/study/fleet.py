@@ -9,6 +9,14 @@ be in-distribution by construction. The PID is the rigs' known controller (``sim
 Parameter ``k`` (in the order of ``PARTS``) of machine ``i`` (ids 1..M) draws from its own stream
 ``SeedSequence([fleet/seed, i, part, key])``: a larger fleet keeps the machines of a smaller one,
 and a change to one range leaves every other parameter's draws as they were.
+
+How hard the fleet is (``fleet/mismatch``, ``fleet/variation``), for written and drawn machines
+alike: each scale of ``mismatch`` stretches every machine's distance from P-hat in one respect
+(mechanics, torque constant and Coulomb friction about P-hat's values, which have no friction;
+play and drive lag about zero, which P-hat lacks), ``extra_delay_ticks`` lengthens every drive's
+delay, and
+``variation`` gives every machine the same trial-to-trial variation (``control.plant``). Scales of
+1, no extra delay and no variation leave the machines exactly as written or drawn.
 """
 
 from __future__ import annotations
@@ -80,4 +88,90 @@ def fleet_document(config: dict) -> dict:
                   "pid": config["simulator"]["pid"]}
     else:
         source = {"source": "config systems (the paper's study's three machines by default)"}
-    return {**source, "systems": config["systems"]}
+    fleet = config["fleet"]
+    hardness = {}  # only when it moves the machines: the default document stays as it was
+    if {**NO_MISMATCH, **fleet["mismatch"]} != NO_MISMATCH:
+        hardness["mismatch"] = fleet["mismatch"]
+    if {**NO_VARIATION, **fleet["variation"]} != NO_VARIATION:
+        hardness["variation"] = fleet["variation"]
+    return {**source, **hardness, "systems": config["systems"]}
+
+
+# fleet/mismatch and fleet/variation that leave the machines as they are.
+NO_MISMATCH = {"mechanics": 1.0, "k_t": 1.0, "friction": 1.0, "play": 1.0, "T_lag": 1.0,
+               "extra_delay_ticks": 0}
+NO_VARIATION = {"encoder_std": 0.0, "current_std": 0.0, "load_std": 0.0, "friction_std": 0.0}
+
+
+def _about(value: float, centre: float, scale: float) -> float:
+    """``value`` moved ``scale`` times as far from ``centre`` (5 significant digits)."""
+    return _round(centre + float(scale) * (float(value) - centre))
+
+
+def mismatched_machine(entry: dict, model: dict, mismatch: dict) -> dict:
+    """A ``systems`` entry with its distance from P-hat (``model``) scaled by ``mismatch``."""
+    m = {**NO_MISMATCH, **mismatch}
+    out = {**entry, "mechanics": dict(entry["mechanics"]), "friction": dict(entry["friction"]),
+           "drive": dict(entry["drive"]), "play": dict(entry["play"])}
+    if m["mechanics"] != 1:
+        out["mechanics"] = {k: _about(v, float(model[k]), m["mechanics"])
+                            for k, v in entry["mechanics"].items()}
+    if m["k_t"] != 1:
+        out["drive"]["k_t"] = _about(entry["drive"]["k_t"], float(model["k_t"]), m["k_t"])
+    if m["friction"] != 1:
+        for key in ("tau_c", "f_c"):
+            out["friction"][key] = _about(entry["friction"][key], float(model[key]),
+                                          m["friction"])
+    if m["play"] != 1:
+        out["play"]["width"] = _about(entry["play"]["width"], 0.0, m["play"])
+    if m["T_lag"] != 1:
+        out["drive"]["T_lag"] = _about(entry["drive"]["T_lag"], 0.0, m["T_lag"])
+    if m["extra_delay_ticks"]:
+        out["drive"]["delay_ticks"] = int(entry["drive"]["delay_ticks"]) + int(
+            m["extra_delay_ticks"])
+    return out
+
+
+def varied_machine(entry: dict, variation: dict) -> dict:
+    """A ``systems`` entry with the fleet's trial-to-trial ``variation``: the encoder noise, and
+    a ``variation`` part (current noise, load, friction factor) only when one of them is set."""
+    v = {**NO_VARIATION, **variation}
+    out = dict(entry)
+    if float(v["encoder_std"]) > 0:
+        out["encoder"] = {**entry["encoder"], "noise_std": float(v["encoder_std"])}
+    kinds = {k: float(v[k]) for k in ("current_std", "load_std", "friction_std")}
+    if any(x > 0 for x in kinds.values()):
+        out["variation"] = kinds
+    return out
+
+
+def check_difficulty(config: dict) -> list[tuple[str, str]]:
+    """(config key, reason) of each setting of fleet/mismatch and fleet/variation that the
+    machines cannot take: a variation set both for the fleet and by a machine, a drive delay
+    that the extra ticks make negative."""
+    fleet = config["fleet"]
+    bad = []
+    if float(fleet["variation"]["encoder_std"]) > 0:
+        bad += [(f"systems/{i}/encoder/noise_std", "is set, and so is fleet/variation/"
+                 "encoder_std: set the encoder noise in one of them")
+                for i, e in enumerate(config["systems"]) if float(e["encoder"]["noise_std"]) > 0]
+    if any(float(fleet["variation"][k]) > 0 for k in ("current_std", "load_std",
+                                                       "friction_std")):
+        bad += [(f"systems/{i}/variation", "is set, and so is fleet/variation: set the "
+                 "trial-to-trial variation in one of them")
+                for i, e in enumerate(config["systems"]) if "variation" in e]
+    extra = int(fleet["mismatch"]["extra_delay_ticks"])
+    bad += [("fleet/mismatch/extra_delay_ticks", f"{extra} makes the delay of system "
+             f"{e['id']} negative") for e in config["systems"]
+            if int(e["drive"]["delay_ticks"]) + extra < 0]
+    return bad
+
+
+def hardened_systems(config: dict) -> list[dict]:
+    """The config's ``systems`` (written or drawn) at the fleet's mismatch and variation."""
+    fleet = config["fleet"]
+    mismatch, variation = fleet["mismatch"], fleet["variation"]
+    if {**NO_MISMATCH, **mismatch} == NO_MISMATCH and {**NO_VARIATION, **variation} == NO_VARIATION:
+        return config["systems"]
+    return [varied_machine(mismatched_machine(e, config["model"], mismatch), variation)
+            for e in config["systems"]]

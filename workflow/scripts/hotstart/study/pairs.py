@@ -52,7 +52,8 @@ def pair_config(config: dict, system: int, task_number: int) -> dict:
 
 
 def pair_seed(pc: dict) -> list[int]:
-    """SeedSequence entropy of a pair's random stream: [seed, system, task]."""
+    """The seed of a pair's runs, [seed, system, task]: iteration i is the trial
+    [seed, system, task, i] (``control.ilc.run_ilc``)."""
     return [int(pc["seed"]), int(pc["system"]), int(pc["task_number"])]
 
 
@@ -90,12 +91,9 @@ def run_pair(pc: dict, control: ControlStep, correction: CorrectionStep,
     ``plant``: the pair's machine (e.g. with a compiled rollout); built from ``pc`` if omitted.
     """
     plant = plant or make_plant(pc)
-    rng = None  # a noise-free machine draws nothing (and the job skips importing numpy.random)
-    if plant.params.noise_std > 0:
-        rng = np.random.default_rng(np.random.SeedSequence(pair_seed(pc)))
     return run_ilc(Task.from_dict(pc["task"]), ModelParams.from_dict(pc["model"]),
                    plant, control, correction,
-                   ILCSettings.from_config(pc["ilc"]), init, rng, alpha0)
+                   ILCSettings.from_config(pc["ilc"]), init, pair_seed(pc), alpha0)
 
 
 def converged_at(run: ILCRun, settings: ILCSettings) -> int | None:

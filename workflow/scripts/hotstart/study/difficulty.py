@@ -1,0 +1,121 @@
+"""How hard the benchmark is: the study's machines at settings of their mismatch and variation,
+and what the benchmark ILC needs on them.
+
+A setting (config ``evidence/difficulty/settings/<name>``) gives ``mismatch`` and ``variation``
+keys; a key it does not set is neutral (a scale of 1, no extra delay, no variation), not the
+config's own value, so a setting means the same whatever the config's fleet is. The simulator's
+priors follow the setting's product spread, their centre and width scaled with it.
+"""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pandas as pd
+
+from .fleet import NO_MISMATCH, NO_VARIATION
+
+MECHANICS = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g")
+
+
+def _scaled(pair: list, ratio: float) -> list[float]:
+    """A [mean, standard deviation] prior of a quantity P-hat lacks, ``ratio`` times as far
+    from zero."""
+    return [float(pair[0]) * ratio, float(pair[1]) * ratio]
+
+
+def simulator_following(sim: dict, written: dict, mismatch: dict) -> dict:
+    """The simulator section of a config whose fleet moves from mismatch ``written`` to
+    ``mismatch``: its priors follow the product's spread, their centre and width scaled by the
+    ratio of the two scales (relative_std for mechanics and k_t, the drive, play and friction
+    priors of plant_extras and consistent, the friction priors), the delays shifted by the
+    difference of the extra ticks. The rigs' PID, the task ranges and the seed stay."""
+    w, m = {**NO_MISMATCH, **written}, {**NO_MISMATCH, **mismatch}
+    ratio = {k: float(m[k]) / float(w[k]) for k in ("mechanics", "k_t", "friction", "play",
+                                                      "T_lag")}
+    shift = int(m["extra_delay_ticks"]) - int(w["extra_delay_ticks"])
+    out = copy.deepcopy(sim)
+    out["relative_std"] = {k: float(v) * ratio["k_t" if k == "k_t" else "mechanics"]
+                           if k in (*MECHANICS, "k_t") else v
+                           for k, v in sim["relative_std"].items()}
+    for part in ("friction_mean", "friction_std"):
+        out[part] = {k: float(v) * ratio["friction"] for k, v in sim[part].items()}
+    for prior in (out["plant_extras"], out["consistent"]):
+        prior["T_lag"] = _scaled(prior["T_lag"], ratio["T_lag"])
+        prior["play"] = _scaled(prior["play"], ratio["play"])
+        prior["delay_ticks"] = int(prior["delay_ticks"]) + shift
+    cons = out["consistent"]
+    for part in ("friction_mean", "friction_std"):
+        cons[part] = {k: float(v) * ratio["friction"] for k, v in cons[part].items()}
+    return out
+
+
+def setting_config(config: dict, setting: dict) -> dict:
+    """``config`` (as written: its machines not yet resolved) at a difficulty setting, its
+    simulator's priors following the setting's mismatch (``simulator_following``)."""
+    out = copy.deepcopy(config)
+    out["fleet"]["mismatch"] = {**NO_MISMATCH, **setting.get("mismatch", {})}
+    out["fleet"]["variation"] = {**NO_VARIATION, **setting.get("variation", {})}
+    out["simulator"] = simulator_following(config["simulator"], config["fleet"]["mismatch"],
+                                           out["fleet"]["mismatch"])
+    return out
+
+
+def charged_iterations(table: pd.DataFrame, budget: int) -> pd.Series:
+    """Iterations to converge per run, a run that never met the rule (or failed) charged
+    ``budget + 1``."""
+    it = table["iterations_to_converge"].astype("Float64")
+    return it.where(table["converged"].astype(bool) & it.notna(), budget + 1).astype(float)
+
+
+def benchmark_difficulty(tables: dict[str, pd.DataFrame], budget: int, example_system: int,
+                         example_task: int) -> pd.DataFrame:
+    """Per setting and system (and over all systems): the benchmark's mean iterations (a run
+    that does not converge counts as budget + 1), its range, the runs that do not converge or
+    fail, the mean and median first-iteration max nu, and the example pair's iterations."""
+    rows = []
+    for name, table in tables.items():
+        its = charged_iterations(table, budget)
+        groups = [(str(s), table["system"] == s) for s in sorted(table["system"].unique())]
+        for system, mask in [*groups, ("all", pd.Series(True, index=table.index))]:
+            block, it = table[mask], its[mask]
+            example = block[(block["system"] == example_system)
+                            & (block["task"] == example_task)]
+            rows.append({
+                "setting": name, "system": system, "pairs": int(mask.sum()),
+                "mean_iterations": float(it.mean()), "min_iterations": int(it.min()),
+                "max_iterations": int(it.max()),
+                "not_converged": int((~block["converged"].astype(bool)).sum()),
+                "failed": int(block["failed"].astype(bool).sum()),
+                "first_max_nu_mean": float(block["first_max_nu"].mean()),
+                "first_max_nu_median": float(block["first_max_nu"].median()),
+                "example_iterations": float(charged_iterations(example, budget).iloc[0])
+                if len(example) else np.nan,
+            })
+    return pd.DataFrame(rows)
+
+
+def difficulty_markdown(table: pd.DataFrame, budget: int, example: str) -> str:
+    """The benchmark per setting as a Markdown table: a row per setting, a column group per
+    system."""
+    systems = [s for s in table["system"].unique() if s != "all"]
+    head = ["setting", *[f"sys {s}: mean (range)" for s in systems], "all: mean",
+            "not converged", "first max nu (mean)", f"example ({example})"]
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for name, block in table.groupby("setting", sort=False):
+        by = block.set_index("system")
+        cells = [name]
+        cells += [f"{by.loc[s, 'mean_iterations']:.2f} ({by.loc[s, 'min_iterations']}-"
+                  f"{by.loc[s, 'max_iterations']})" for s in systems]
+        total = by.loc["all"]
+        example_it = next((v for v in block["example_iterations"] if np.isfinite(v)), np.nan)
+        cells += [f"{total['mean_iterations']:.2f}",
+                  f"{total['not_converged']} of {total['pairs']}"
+                  + (f" ({total['failed']} failed)" if total["failed"] else ""),
+                  f"{total['first_max_nu_mean']:.3f}",
+                  "-" if not np.isfinite(example_it) else f"{example_it:g}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return ("\n".join(lines) + f"\n\nIterations to converge of the benchmark ILC on every "
+            f"machine-task pair; a run that never meets the rule within the {budget}-iteration "
+            f"budget (or fails) counts as {budget + 1}.\n")
