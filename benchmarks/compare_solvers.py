@@ -32,6 +32,7 @@ from hotstart.control.ocp import ControlStep  # noqa: E402
 from hotstart.control.tasks import Task  # noqa: E402
 from hotstart.learning.burner import default_parameters  # noqa: E402
 from hotstart.learning.simulator import simulate_samples  # noqa: E402
+from hotstart.study.config import build_systems  # noqa: E402
 from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
     make_plant,
@@ -136,6 +137,7 @@ def main() -> None:
     ap.add_argument("--batches", type=int, default=10, help="alternating batches of 20 samples")
     args = ap.parse_args()
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    build_systems(config)  # the machines as the workflow resolves them (fleet/...)
     dirs = {"A": args.old, "B": args.new}
     for d in dirs.values():
         missing = [lib for lib in LIBRARIES if not (d / f"{lib}.so").exists()]

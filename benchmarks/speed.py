@@ -33,6 +33,7 @@ from hotstart.control.plant import compile_rollout  # noqa: E402
 from hotstart.control.tasks import Task  # noqa: E402
 from hotstart.learning.burner import default_parameters  # noqa: E402
 from hotstart.learning.simulator import rollout_structures, simulate_samples  # noqa: E402
+from hotstart.study.config import build_systems  # noqa: E402
 from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
     make_plant,
@@ -126,6 +127,7 @@ def main() -> None:
     ap.add_argument("--skip-stage", action="store_true", help="skip the 72-job stage timing")
     args = ap.parse_args()
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    build_systems(config)  # the machines as the workflow resolves them (fleet/...)
     pc = pair_config(config, 1, example_task_number(config))
     reference = copy.deepcopy(pc)
     reference["ilc"]["warm_start"] = "primal"
