@@ -189,6 +189,8 @@ def validate(config: dict, schema_path: str | Path) -> None:
     cross-field checks. Builds the ``systems`` in place (``build_systems``)."""
     schema = load_schema(schema_path)
     validate_schema(config, schema)
+    written = config["systems"]
     build_systems(config)
-    validate_schema(config, schema)
+    if config["systems"] is not written:  # drawn or hardened machines, validated as if written
+        validate_schema(config, schema)
     check_config(config)

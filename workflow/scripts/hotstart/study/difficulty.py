@@ -37,17 +37,15 @@ def simulator_following(sim: dict, written: dict, mismatch: dict) -> dict:
     shift = int(m["extra_delay_ticks"]) - int(w["extra_delay_ticks"])
     out = copy.deepcopy(sim)
     out["relative_std"] = {k: float(v) * ratio["k_t" if k == "k_t" else "mechanics"]
-                           if k in (*MECHANICS, "k_t") else v
+                           if k in MECHANICS or k == "k_t" else v
                            for k, v in sim["relative_std"].items()}
-    for part in ("friction_mean", "friction_std"):
-        out[part] = {k: float(v) * ratio["friction"] for k, v in sim[part].items()}
+    for friction in (out, out["consistent"]):  # the approximate simulator's and its own
+        for part in ("friction_mean", "friction_std"):
+            friction[part] = {k: float(v) * ratio["friction"] for k, v in friction[part].items()}
     for prior in (out["plant_extras"], out["consistent"]):
         prior["T_lag"] = _scaled(prior["T_lag"], ratio["T_lag"])
         prior["play"] = _scaled(prior["play"], ratio["play"])
         prior["delay_ticks"] = int(prior["delay_ticks"]) + shift
-    cons = out["consistent"]
-    for part in ("friction_mean", "friction_std"):
-        cons[part] = {k: float(v) * ratio["friction"] for k, v in cons[part].items()}
     return out
 
 
@@ -63,10 +61,9 @@ def setting_config(config: dict, setting: dict) -> dict:
 
 
 def charged_iterations(table: pd.DataFrame, budget: int) -> pd.Series:
-    """Iterations to converge per run, a run that never met the rule (or failed) charged
-    ``budget + 1``."""
-    it = table["iterations_to_converge"].astype("Float64")
-    return it.where(table["converged"].astype(bool) & it.notna(), budget + 1).astype(float)
+    """Iterations to converge per run of a benchmark dataset, ``budget + 1`` for a run that
+    never met the rule or failed (its iterations_to_converge is empty), as Table I counts."""
+    return table["iterations_to_converge"].astype("Float64").fillna(budget + 1).astype(float)
 
 
 def benchmark_difficulty(tables: dict[str, pd.DataFrame], budget: int, example_system: int,
@@ -80,8 +77,7 @@ def benchmark_difficulty(tables: dict[str, pd.DataFrame], budget: int, example_s
         groups = [(str(s), table["system"] == s) for s in sorted(table["system"].unique())]
         for system, mask in [*groups, ("all", pd.Series(True, index=table.index))]:
             block, it = table[mask], its[mask]
-            example = block[(block["system"] == example_system)
-                            & (block["task"] == example_task)]
+            example = it[(block["system"] == example_system) & (block["task"] == example_task)]
             rows.append({
                 "setting": name, "system": system, "pairs": int(mask.sum()),
                 "mean_iterations": float(it.mean()), "min_iterations": int(it.min()),
@@ -90,8 +86,7 @@ def benchmark_difficulty(tables: dict[str, pd.DataFrame], budget: int, example_s
                 "failed": int(block["failed"].astype(bool).sum()),
                 "first_max_nu_mean": float(block["first_max_nu"].mean()),
                 "first_max_nu_median": float(block["first_max_nu"].median()),
-                "example_iterations": float(charged_iterations(example, budget).iloc[0])
-                if len(example) else np.nan,
+                "example_iterations": float(example.iloc[0]) if len(example) else np.nan,
             })
     return pd.DataFrame(rows)
 

@@ -14,9 +14,9 @@ How hard the fleet is (``fleet/mismatch``, ``fleet/variation``), for written and
 alike: each scale of ``mismatch`` stretches every machine's distance from P-hat in one respect
 (mechanics, torque constant and Coulomb friction about P-hat's values, which have no friction;
 play and drive lag about zero, which P-hat lacks), ``extra_delay_ticks`` lengthens every drive's
-delay, and
-``variation`` gives every machine the same trial-to-trial variation (``control.plant``). Scales of
-1, no extra delay and no variation leave the machines exactly as written or drawn.
+delay, and ``variation`` gives every machine the same trial-to-trial variation
+(``control.plant``). Scales of 1, no extra delay and no variation leave the machines exactly as
+written or drawn.
 """
 
 from __future__ import annotations
@@ -88,19 +88,21 @@ def fleet_document(config: dict) -> dict:
                   "pid": config["simulator"]["pid"]}
     else:
         source = {"source": "config systems (the paper's study's three machines by default)"}
-    fleet = config["fleet"]
-    hardness = {}  # only when it moves the machines: the default document stays as it was
-    if {**NO_MISMATCH, **fleet["mismatch"]} != NO_MISMATCH:
-        hardness["mismatch"] = fleet["mismatch"]
-    if {**NO_VARIATION, **fleet["variation"]} != NO_VARIATION:
-        hardness["variation"] = fleet["variation"]
-    return {**source, **hardness, "systems": config["systems"]}
+    # the hardness only when it moves the machines: the default document stays as it was
+    return {**source, **hardness(config["fleet"]), "systems": config["systems"]}
 
 
 # fleet/mismatch and fleet/variation that leave the machines as they are.
 NO_MISMATCH = {"mechanics": 1.0, "k_t": 1.0, "friction": 1.0, "play": 1.0, "T_lag": 1.0,
                "extra_delay_ticks": 0}
 NO_VARIATION = {"encoder_std": 0.0, "current_std": 0.0, "load_std": 0.0, "friction_std": 0.0}
+
+
+def hardness(fleet: dict) -> dict:
+    """The parts of the fleet's ``mismatch`` and ``variation`` that move the machines: each
+    that is not neutral, by its key ({} for the machines as written or drawn)."""
+    neutral = {"mismatch": NO_MISMATCH, "variation": NO_VARIATION}
+    return {k: fleet[k] for k, none in neutral.items() if {**none, **fleet[k]} != none}
 
 
 def _about(value: float, centre: float, scale: float) -> float:
@@ -170,8 +172,7 @@ def check_difficulty(config: dict) -> list[tuple[str, str]]:
 def hardened_systems(config: dict) -> list[dict]:
     """The config's ``systems`` (written or drawn) at the fleet's mismatch and variation."""
     fleet = config["fleet"]
-    mismatch, variation = fleet["mismatch"], fleet["variation"]
-    if {**NO_MISMATCH, **mismatch} == NO_MISMATCH and {**NO_VARIATION, **variation} == NO_VARIATION:
+    if not hardness(fleet):
         return config["systems"]
-    return [varied_machine(mismatched_machine(e, config["model"], mismatch), variation)
-            for e in config["systems"]]
+    return [varied_machine(mismatched_machine(e, config["model"], fleet["mismatch"]),
+                           fleet["variation"]) for e in config["systems"]]
