@@ -292,10 +292,15 @@ evidence:
       lag_x3: {mismatch: {T_lag: 3.0}}
       delay_plus1: {mismatch: {extra_delay_ticks: 1}}
       delay_plus2: {mismatch: {extra_delay_ticks: 2}}
+      all_x1.05: {mismatch: {mechanics: 1.05, k_t: 1.05, friction: 1.05, play: 1.05, T_lag: 1.05}}
       all_x1.1: {mismatch: {mechanics: 1.1, k_t: 1.1, friction: 1.1, play: 1.1, T_lag: 1.1}}
+      all_x1.15: {mismatch: {mechanics: 1.15, k_t: 1.15, friction: 1.15, play: 1.15, T_lag: 1.15}}
       all_x1.2: {mismatch: {mechanics: 1.2, k_t: 1.2, friction: 1.2, play: 1.2, T_lag: 1.2}}
+      all_x1.25: {mismatch: {mechanics: 1.25, k_t: 1.25, friction: 1.25, play: 1.25, T_lag: 1.25}}
       all_x1.3: {mismatch: {mechanics: 1.3, k_t: 1.3, friction: 1.3, play: 1.3, T_lag: 1.3}}
+      all_x1.35: {mismatch: {mechanics: 1.35, k_t: 1.35, friction: 1.35, play: 1.35, T_lag: 1.35}}
       all_x1.4: {mismatch: {mechanics: 1.4, k_t: 1.4, friction: 1.4, play: 1.4, T_lag: 1.4}}
+      all_x1.45: {mismatch: {mechanics: 1.45, k_t: 1.45, friction: 1.45, play: 1.45, T_lag: 1.45}}
       all_x1.5: {mismatch: {mechanics: 1.5, k_t: 1.5, friction: 1.5, play: 1.5, T_lag: 1.5}}
       all_x2: {mismatch: {mechanics: 2.0, k_t: 2.0, friction: 2.0, play: 2.0, T_lag: 2.0}}
       encoder_2e-4: {variation: {encoder_std: 2.0e-4}}
@@ -308,3 +313,46 @@ evidence:
       friction_var_0.3: {variation: {friction_std: 0.3}}
       rig_variation: {variation: {encoder_std: 2.0e-4, current_std: 0.1, load_std: 0.1,
                                   friction_std: 0.1}}
+      # For Table I along the difficulty (levels below): half the mismatch, and the calibrated
+      # mismatch with a quarter and a half of rig_variation.
+      all_x0.5: {mismatch: {mechanics: 0.5, k_t: 0.5, friction: 0.5, play: 0.5, T_lag: 0.5}}
+      all_x1.3_rig0.25: {mismatch: {mechanics: 1.3, k_t: 1.3, friction: 1.3, play: 1.3,
+                                    T_lag: 1.3},
+                         variation: {encoder_std: 5.0e-5, current_std: 0.025, load_std: 0.025,
+                                     friction_std: 0.025}}
+      all_x1.3_rig0.5: {mismatch: {mechanics: 1.3, k_t: 1.3, friction: 1.3, play: 1.3,
+                                   T_lag: 1.3},
+                        variation: {encoder_std: 1.0e-4, current_std: 0.05, load_std: 0.05,
+                                    friction_std: 0.05}}
+    # Table I along the difficulty (evidence_difficulty): the study's machines and generated
+    # fleets of these seeds at each level (a setting above), chosen from benchmark runs alone
+    # (results/evidence/benchmark_difficulty.md) before any hot start on them: half the
+    # mismatch, the study's machines, 1.15, the calibrated 1.3 and 1.5 times the mismatch (mean
+    # benchmark iterations 2.68, 3.79, 5.38, 6.40 and 9.15: the rise up to 25 of 72 runs never
+    # converging), and the calibrated mismatch with a quarter of rig_variation (6.90, 8 of 72
+    # never converging; with half of it 24 of 72 never converge, and the table would measure
+    # the budget's cap rather than the starts).
+    levels: [all_x0.5, base, all_x1.15, all_x1.3, all_x1.3_rig0.25, all_x1.5]
+    fleet_seeds: [101, 102, 103]
+  # The fleet calibrated to the paper's benchmark (evidence_calibration; docs/evidence.md, "A
+  # fleet as hard as the paper's rigs"), chosen from benchmark runs alone, before any hot start
+  # on it. Target: the paper's example pair needs 7 benchmark iterations (Sec. V-A; here system 1,
+  # task 11). Candidates: the whole mismatch (mechanics, k_t, friction, play, drive lag) scaled
+  # together on a grid of 0.05, every machine's distance from P-hat by the same factor, so that
+  # the three machines stay units of one product whose spread is that factor wider; no
+  # trial-to-trial variation (the paper reports none of its rigs; the difficulty evidence has it
+  # as an axis of its own), no extra delay (a whole tick is one coarse step). Rule: the first
+  # candidate on which the example needs exactly target_iterations, else the first on which it
+  # needs at least as many and converges. `chosen` is the pick, copied here from
+  # results/evidence/calibration.md before any hot start on it; rule calibration refuses a
+  # `chosen` that is not the pick. The example needs 5, 6, 6, 8, 8, 8, 7, 11, 11, 11, 10
+  # iterations on the candidates in turn: all_x1.3 (system 1's mean 8.92, the fleet's 6.40).
+  calibration:
+    target_iterations: 7
+    candidates: [base, all_x1.05, all_x1.1, all_x1.15, all_x1.2, all_x1.25, all_x1.3, all_x1.35,
+                 all_x1.4, all_x1.45, all_x1.5]
+    chosen: all_x1.3
+    # Table I at the calibrated difficulty (evidence_calibrated) on the study's machines and on
+    # generated fleets of these seeds at the chosen setting: the seeds of evidence/fleets, so
+    # that each fleet's machines are those of its seed there, stretched (paired by fleet).
+    fleet_seeds: [101, 102, 103, 104, 105]

@@ -28,3 +28,5 @@ evidence:
   fraction_splits: 2
   fidelity_machines: 2
   fleets: {seeds: [101, 102]}
+  calibration: {fleet_seeds: [101, 102]}
+  difficulty: {levels: [base, all_x1.3], fleet_seeds: [101]}

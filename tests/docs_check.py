@@ -42,7 +42,8 @@ SAMPLES = {
     "substeps": ["1", "2"], "structure": ["d2_k10_play_lag_enc"], "lam": ["0.5"],
     "part": ["p"], "name": ["fig8_hotstart"], "figure": ["table1_intervals"],
     "ext": ["png"], "setting": ["base"],
-    "root": ["results", "results/evidence/fleets/fleet101", "results/evidence/difficulty/base"],
+    "root": ["results", "results/evidence/fleets/fleet101", "results/evidence/difficulty/base",
+             "results/evidence/difficulty/base/fleets/fleet101"],
 }
 NO_VALUE = {"-n", "--dry-run", "--force", "-f", "--forceall", "-F", "--quiet", "-q", "--lint",
             "--list-rules", "--printshellcmds", "-p", "--rerun-incomplete", "--summary",

@@ -2,6 +2,7 @@
 benchmark summary per difficulty setting."""
 
 import copy
+import shutil
 import subprocess
 
 import numpy as np
@@ -10,8 +11,17 @@ import pytest
 
 from conftest import ROOT, copy_workflow, load_config, snakemake
 from hotstart.control.plant import Plant, PlantParams
+from hotstart.study.along import along_difficulty, along_markdown, benchmark_row, savings_figure
 from hotstart.study.config import ConfigError, validate
-from hotstart.study.difficulty import benchmark_difficulty, difficulty_markdown, setting_config
+from hotstart.study.difficulty import (
+    benchmark_difficulty,
+    calibrated_setting,
+    calibration_markdown,
+    calibration_table,
+    check_chosen,
+    difficulty_markdown,
+    setting_config,
+)
 from hotstart.study.fleet import (
     NO_MISMATCH,
     NO_VARIATION,
@@ -235,3 +245,158 @@ def test_a_settings_simulator_follows_the_products_spread_not_each_machine():
     assert machines["simulator"]["consistent"]["T_lag"][0] == pytest.approx(np.mean(lags))
     # neutral: the simulator as written
     assert setting_config(config, {})["simulator"] == sim
+
+
+def calibration_candidates(example: list[float]) -> pd.DataFrame:
+    return pd.DataFrame({"setting": [f"c{i}" for i in range(len(example))],
+                         "example_iterations": example})
+
+
+def test_the_calibration_takes_the_first_exact_match_else_the_first_at_least_as_hard():
+    pick, why = calibrated_setting(calibration_candidates([5, 6, 8, 8, 7, 11]), 7, 10)
+    assert pick == "c4" and "exactly 7" in why  # not c2, the first at least as hard
+    pick, why = calibrated_setting(calibration_candidates([5, 6, 11, 8]), 7, 10)
+    assert pick == "c3" and "at least 7" in why  # not c2: its example never converges
+    with pytest.raises(ValueError, match="add candidates"):
+        calibrated_setting(calibration_candidates([5, 6, 11]), 7, 10)
+    check_chosen(None, "c2", why)  # not chosen yet: fine
+    check_chosen("c2", "c2", why)
+    with pytest.raises(ValueError, match="'evidence/calibration/chosen'"):
+        check_chosen("c1", "c2", why)
+
+
+def test_the_calibration_table_reads_the_example_and_the_means_per_candidate():
+    table = pd.DataFrame({
+        "system": [1, 1, 2, 2], "task": [1, 2, 1, 2],
+        "iterations_to_converge": pd.array([3, 7, 2, None], dtype="Int64"),
+        "converged": [True, True, True, False], "failed": [False] * 4,
+        "first_max_nu": [0.1] * 4,
+    })
+    summary = benchmark_difficulty({"a": table, "b": table},
+                                   budget=10, example_system=1, example_task=2)
+    out = calibration_table(summary, ["b", "a"], example_system=1)
+    assert list(out["setting"]) == ["b", "a"]  # the config's order
+    row = out.iloc[1]
+    assert (row["example_iterations"], row["system_mean_iterations"]) == (7, 5)
+    assert row["mean_iterations"] == pytest.approx((3 + 7 + 2 + 11) / 4)
+    assert (row["not_converged"], row["pairs"]) == (1, 4)
+    md = calibration_markdown(out, 7, "a", "why", None, "system 1, task 02", 1)
+    assert "| a (pick) | 7 | 5.00 | 5.75 | 1 of 4 |" in md and "not set yet" in md
+
+
+@pytest.mark.parametrize(
+    "mutate, key",
+    [
+        (lambda c: c["evidence"]["calibration"].update(target_iterations=11),
+         "'evidence/calibration/target_iterations'"),
+        (lambda c: c["evidence"]["calibration"].update(target_iterations=0),
+         "'evidence/calibration/target_iterations'"),
+        (lambda c: c["evidence"]["calibration"]["candidates"].append("no_such_setting"),
+         "'evidence/calibration/candidates/"),
+        (lambda c: c["evidence"]["calibration"].update(chosen="lag_x2"),
+         "'evidence/calibration/chosen'"),
+    ],
+)
+def test_a_calibration_the_config_cannot_hold_is_refused_naming_the_key(config_copy, mutate,
+                                                                        key):
+    mutate(config_copy)
+    with pytest.raises(ConfigError, match=key):
+        validate(config_copy, SCHEMA)
+
+
+def test_the_calibration_rule_picks_from_benchmark_runs_and_refuses_another_choice(smoke,
+                                                                                  tmp_path):
+    root = tmp_path / "calibration"
+    shutil.copytree(smoke, root, symlinks=True)  # the smoke study's compiled solvers
+    override = root / "calibration.yaml"
+    text = "evidence:\n  calibration:\n    candidates: [base, lag_x1.2]\n    chosen: {}\n"
+    override.write_text(text.format("null"))
+    args = ["evidence_calibration", "--cores", "2", "--configfile", "config/smoke.yaml",
+            str(override)]
+    snakemake(root, *args)
+    table = pd.read_csv(root / "results" / "evidence" / "calibration.csv")
+    assert list(table["setting"]) == ["base", "lag_x1.2"]
+    # a longer drive lag: at least as many iterations on the example as the study's machines
+    assert table.loc[1, "example_iterations"] >= table.loc[0, "example_iterations"]
+    pick, _ = calibrated_setting(table, 7, 10)
+    assert list(table.loc[table["pick"], "setting"]) == [pick]
+    md = (root / "results" / "evidence" / "calibration.md").read_text()
+    assert f"Pick: `{pick}`" in md and "not set yet" in md
+    other = "base" if pick == "lag_x1.2" else "lag_x1.2"
+    override.write_text(text.format(other))
+    out = subprocess.run(["snakemake", *args], cwd=root, capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode != 0
+    log = (root / "results" / "logs" / "calibration.log").read_text()
+    assert "evidence/calibration/chosen" in log and f"{pick!r}" in log
+
+
+def level_rows() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Table I rows of two levels, each with the study's machines and two fleets."""
+    rows, bench = [], []
+    for level, shift in (("easy", 0.0), ("hard", 20.0)):
+        for unit, value in (("study", 30.0), ("1", 10.0), ("2", 20.0)):
+            for metric in ("iterations_saved", "initial_motion"):
+                for system in ("1", "average"):
+                    rows.append({"level": level, "unit": unit, "method": "burner",
+                                 "fidelity": "consistent", "metric": metric, "system": system,
+                                 "value": value + shift, "n_not_converged": 1})
+            bench.append({"level": level, "unit": unit, "mean_iterations": 3.0 + shift / 10
+                          + (unit == "2"), "not_converged": int(unit == "2"), "pairs": 72})
+    return pd.DataFrame(rows), pd.DataFrame(bench)
+
+
+def test_table1_along_the_difficulty_is_over_fleets_with_the_study_beside():
+    rows, bench = level_rows()
+    out = along_difficulty(rows, bench, 0.95)
+    hard = out[(out["level"] == "hard") & (out["metric"] == "iterations_saved")].iloc[0]
+    assert hard["fleets_mean"] == pytest.approx(35.0) and hard["study"] == 50.0
+    assert hard["fleets_ci_low"] < 35.0 < hard["fleets_ci_high"] and hard["n_fleets"] == 2
+    assert hard["not_converged_fleets"] == 2  # the average column's rows of the two fleets
+    assert hard["benchmark_iterations_fleets"] == pytest.approx(5.5)
+    assert hard["benchmark_iterations_study"] == pytest.approx(5.0)
+    assert (hard["benchmark_not_converged_fleets"], hard["benchmark_pairs_fleets"]) == (1, 144)
+    md = along_markdown(out, "iterations_saved", {"burner/consistent": "Burner-run (c)"})
+    assert "| level | benchmark iterations: fleets (study) |" in md and "Burner-run (c)" in md
+    assert "| hard | 5.50 (5.00) | 1 of 144 (0) | 35 [" in md and "(50) |" in md
+    fig = savings_figure(out, "hard")
+    assert len(fig.axes) == 2 and fig.axes[0].get_xlabel().startswith("benchmark")
+
+
+def test_a_benchmark_row_charges_a_run_that_never_converges_as_budget_plus_one():
+    table = pd.DataFrame({"iterations_to_converge": pd.array([3, None], dtype="Int64"),
+                          "converged": [True, False]})
+    assert benchmark_row(table, 10) == {"mean_iterations": 7.0, "not_converged": 1, "pairs": 2}
+
+
+def test_dry_run_of_table1_at_other_difficulties_plans_each_root_once(tmp_path):
+    root = copy_workflow(tmp_path)
+    unset = tmp_path / "unset.yaml"
+    unset.write_text("evidence:\n  calibration: {chosen: null}\n")
+    out = subprocess.run(["snakemake", "-n", "evidence_calibrated", "--configfile",
+                          "config/smoke.yaml", str(unset)], cwd=root, capture_output=True,
+                         text=True, timeout=600)
+    assert out.returncode != 0  # nothing to run until the calibration's pick is written
+    assert "evidence/calibration/chosen" in out.stdout + out.stderr
+    hard = tmp_path / "hard.yaml"
+    hard.write_text("evidence:\n  calibration: {chosen: all_x1.3, fleet_seeds: [101, 102, 104]}\n"
+                    "  difficulty: {levels: [base, all_x1.3], fleet_seeds: [101, 103]}\n")
+    plan = snakemake(root, "-n", "evidence_calibrated", "evidence_difficulty", "--configfile",
+                     "config/smoke.yaml", str(hard)).stdout
+    cal = "results/evidence/difficulty/all_x1.3"
+    # the study's machines at the calibrated setting: every method of Table I over splits
+    assert f"{cal}/hotstart/burner_plant/sys1/task01.json" in plan
+    assert f"{cal}/hotstart/true_model/sys2/task03.json" in plan
+    # its fleets (calibration/fleet_seeds, and level fleet 103), the generated fleets' methods
+    for seed in (101, 102, 103, 104):
+        assert f"{cal}/fleets/fleet{seed}/benchmark/dataset.csv" in plan
+    assert f"{cal}/fleets/fleet101/hotstart/burner_plant" not in plan
+    # a neutral level is results/ and evidence/fleets themselves; fleet 103 is not among those
+    assert "results/evidence/difficulty/base/hotstart" not in plan
+    assert "results/evidence/difficulty/base/fleets/fleet101" not in plan
+    assert "results/evidence/difficulty/base/fleets/fleet103/table1_evidence.csv" in plan
+    # a level other than the calibrated one runs the methods of Table I along the difficulty
+    other = "results/evidence/difficulty/base/fleets/fleet103/hotstart"
+    assert f"{other}/true_model/" in plan and f"{other}/burner_consistent/" in plan
+    assert f"{other}/copy/" not in plan and f"{other}/transfer/" not in plan
+    assert "results/evidence/fleets/fleet101/table1_evidence.csv" in plan

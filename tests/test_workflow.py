@@ -177,14 +177,25 @@ def test_copy_predictions_name_their_donors(smoke):
 
 
 FLEETS = 2  # the smoke config's generated fleets: study roots of their own, solvers shared
-SETTINGS = 32  # the difficulty settings (evidence/difficulty): study roots, benchmark runs only
+SETTINGS = 40  # the difficulty settings (evidence/difficulty): study roots, benchmark runs only
+# Table I at other difficulties (the smoke config): the calibrated setting all_x1.3 is a study
+# of the config's machines (HARD) with generated fleets 101 and 102 (HARD_FLEETS); its levels
+# base (results/ and evidence/fleets themselves) and all_x1.3 add nothing more.
+HARD, HARD_FLEETS = 1, 2
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
-    "study_table": 6 + FLEETS, "train_forest": 6 + FLEETS, "predict": 38 + 9 * FLEETS,
-    "simulate": 6 + 6 * 2 + 2 * 2 * FLEETS,  # 6 priors, and each fleet's two fidelities
-    "train_network": 10 + 6 + 2 * FLEETS, "train_network_sim_only": 1 + FLEETS,
-    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS), "burner_run": 3 * (1 + FLEETS),
-    "benchmark_dataset": 1 + FLEETS + SETTINGS, "fleet": SETTINGS,
-    "benchmark_difficulty": 1,
+    "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
+    "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
+    # 10 methods of Table I over splits on the hard study, 9 on each fleet
+    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS,
+    # 6 priors, each fleet's two fidelities, the hard study's three
+    "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD,
+    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD,
+    "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS,
+    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS + HARD_FLEETS),
+    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS),
+    "benchmark_dataset": 1 + FLEETS + SETTINGS + HARD_FLEETS, "fleet": SETTINGS,
+    "benchmark_difficulty": 1, "calibration": 1, "calibrated_summary": 1,
+    "difficulty_summary": 1, "fig_difficulty": 1,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
     # drive solvers and rollouts of delays 1, 2, 3; the difficulty's rollouts of delay 4 and of
@@ -208,8 +219,9 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # the segment and the mean (8 each), the 4 shared methods (oracle, drive_model, true_model,
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
-    # each fleet's 8 validation pairs x 9 methods.
-    assert counts["hotstart_ilc"] == 96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
+    # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs.
+    assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
+                                      + 8 * (10 * HARD + 9 * HARD_FLEETS))
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

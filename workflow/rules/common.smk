@@ -67,6 +67,15 @@ SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 # results/evidence/difficulty/{setting}/: the config's machines as written (or drawn) at that
 # setting's fleet/mismatch and fleet/variation.
 DIFFICULTY = EVIDENCE["difficulty"]["settings"]
+CALIBRATION = EVIDENCE["calibration"]  # its candidates are difficulty settings
+CALIBRATED = CALIBRATION["chosen"]  # the calibrated fleet's setting, once chosen
+# Table I along the difficulty: the study's machines and generated fleets at each level (a
+# difficulty setting); generated fleets at a setting have roots
+# results/evidence/difficulty/{setting}/fleets/fleet{seed}.
+LEVELS = list(EVIDENCE["difficulty"]["levels"])
+DIFFICULTY_FLEET_SEEDS = sorted(
+    {int(s) for s in (*CALIBRATION["fleet_seeds"], *EVIDENCE["difficulty"]["fleet_seeds"])}
+)
 
 
 def difficulty_root(name):
@@ -74,16 +83,91 @@ def difficulty_root(name):
     return f"results/evidence/difficulty/{name}"
 
 
+def neutral_setting(name):
+    """Whether the difficulty setting ``name`` leaves the config's machines as they are (its
+    roots would then repeat results/ and evidence/fleets)."""
+    return setting_config(RAW_CONFIG, DIFFICULTY[name])["fleet"] == RAW_CONFIG["fleet"]
+
+
+def level_root(name):
+    """The study of the config's machines at the difficulty setting ``name`` (results/ itself
+    at a neutral setting)."""
+    return "results" if neutral_setting(name) else difficulty_root(name)
+
+
+def level_fleet_root(name, seed):
+    """The generated fleet ``seed`` at the difficulty setting ``name`` (the fleet of
+    evidence/fleets at a neutral setting, when it is one of them)."""
+    if neutral_setting(name) and int(seed) in FLEET_SEEDS:
+        return fleet_root(seed)
+    return f"{difficulty_root(name)}/fleets/fleet{int(seed)}"
+
+
+def hardness_outputs():
+    """The evidence at other difficulties, once configured: Table I at the calibrated setting
+    (evidence/calibration/chosen set) and along the difficulty (evidence/difficulty/levels)."""
+    out = ["results/evidence/calibrated.md"] if CALIBRATED is not None else []
+    if LEVELS:
+        out += ["results/evidence/difficulty_summary.md"]
+        out += expand("results/evidence/difficulty_savings.{ext}", ext=["png", "pdf"])
+    return out
+
+
+def chosen_setting():
+    """The calibrated fleet's setting (evidence/calibration/chosen); an error names the key
+    while it is not written."""
+    if CALIBRATED is None:
+        raise ConfigError(
+            "config key 'evidence/calibration/chosen' is not set: run "
+            "`snakemake --cores 2 evidence_calibration` and write its pick there"
+        )
+    return CALIBRATED
+
+
+def calibrated_inputs(wildcards):
+    """Table I of the study's machines and of each generated fleet at the calibrated setting."""
+    name = chosen_setting()
+    return {
+        "calibration": "results/evidence/calibration.csv",  # refuses a chosen not the pick
+        "study": f"{level_root(name)}/table1_evidence.csv",
+        "fleets": [
+            f"{level_fleet_root(name, s)}/table1_evidence.csv" for s in CALIBRATION["fleet_seeds"]
+        ],
+    }
+
+
+def along_inputs(wildcards):
+    """Per level: Table I and the benchmark dataset of the study's machines and of each
+    generated fleet."""
+    if not LEVELS:
+        raise ConfigError(
+            "config key 'evidence/difficulty/levels' is empty: Table I along the "
+            "difficulty needs at least one level"
+        )
+    roots = [
+        root
+        for name in LEVELS
+        for root in (
+            level_root(name),
+            *[level_fleet_root(name, s) for s in EVIDENCE["difficulty"]["fleet_seeds"]],
+        )
+    ]
+    return {
+        "tables": [f"{root}/table1_evidence.csv" for root in roots],
+        "datasets": [f"{root}/benchmark/dataset.csv" for root in roots],
+    }
+
+
 def fleet_root(seed):
     """The study root of the generated fleet with seed ``seed``."""
     return f"results/evidence/fleets/fleet{int(seed)}"
 
 
-def fleet_config(seed):
+def fleet_config(seed, base=None):
     """The config of one generated fleet: the paper's protocol on ``FLEETS['machines']`` drawn
     machines (``FLEETS['train_systems']`` train), with the fleet's seed as fleet, split, network
-    and simulator seed; the simulator's priors stay the config's."""
-    seed = int(seed)
+    and simulator seed; the simulator's priors stay those of ``base`` (the config's)."""
+    seed, base = int(seed), config if base is None else base
     evidence = {
         **EVIDENCE,
         "fleets": {**FLEETS, "seeds": []},
@@ -93,44 +177,62 @@ def fleet_config(seed):
         "priors": {},
     }
     return {
-        **config,
-        "fleet": {**config["fleet"], "machines": int(FLEETS["machines"]), "seed": seed},
-        "split": {**config["split"], "seed": seed, "train_systems": FLEETS["train_systems"]},
-        "network": {**config["network"], "seed": seed},
-        "simulator": {**config["simulator"], "seed": seed},
+        **base,
+        "fleet": {**base["fleet"], "machines": int(FLEETS["machines"]), "seed": seed},
+        "split": {**base["split"], "seed": seed, "train_systems": FLEETS["train_systems"]},
+        "network": {**base["network"], "seed": seed},
+        "simulator": {**base["simulator"], "seed": seed},
         "evidence": evidence,
     }
+
+
+def setting_root_config(name, base, where):
+    """``base`` (as written) at the difficulty setting ``name``, validated; an error names
+    ``where``."""
+    cfg = setting_config(base, DIFFICULTY[name])
+    try:
+        validate_config(cfg, SCHEMA)
+    except ConfigError as exc:
+        raise ConfigError(f"config key '{where}': {exc}") from None
+    return cfg
 
 
 @functools.lru_cache(maxsize=None)
 def root_config(root):
     """The config of a study root: the config itself for results/, else the fleet's or the
-    difficulty setting's, its machines drawn or set and validated (schema, cross-key checks)
-    like written ones."""
+    difficulty setting's (the study's machines or a generated fleet at that setting), its
+    machines drawn or set and validated (schema, cross-key checks) like written ones."""
     if root == "results":
         return config
-    m = re.fullmatch(r"results/evidence/difficulty/([^/]+)", root)
+    m = re.fullmatch(r"results/evidence/difficulty/([^/]+)(?:/fleets/fleet(\d+))?", root)
     if m is not None and m[1] in DIFFICULTY:
-        cfg = setting_config(RAW_CONFIG, DIFFICULTY[m[1]])
-        try:
-            validate_config(cfg, SCHEMA)
-        except ConfigError as exc:
-            raise ConfigError(f"config key 'evidence/difficulty/settings/{m[1]}': {exc}") from None
-        return cfg
+        where = f"evidence/difficulty/settings/{m[1]}"
+        if m[2] is None:
+            return setting_root_config(m[1], RAW_CONFIG, where)
+        if int(m[2]) in DIFFICULTY_FLEET_SEEDS:
+            return setting_root_config(m[1], fleet_config(m[2], RAW_CONFIG), where)
     m = re.fullmatch(r"results/evidence/fleets/fleet(\d+)", root)
     if m is None or int(m[1]) not in FLEET_SEEDS:
         raise ValueError(
             f"not a study root: {root!r} (evidence/fleets/seeds: {FLEET_SEEDS}; "
-            f"evidence/difficulty/settings: {list(DIFFICULTY)})"
+            f"evidence/difficulty/settings: {list(DIFFICULTY)}; their fleets' seeds: "
+            f"{DIFFICULTY_FLEET_SEEDS})"
         )
     cfg = fleet_config(int(m[1]))
     validate_config(cfg, SCHEMA)
     return cfg
 
 
+# A study folder under a root of its own (a fleet, a difficulty setting, a fleet at a setting).
+ROOT_PREFIX = re.compile(
+    r"results/evidence/(fleets/fleet\d+|difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)"
+)
+
+
 def root_of(study):
-    """The study root a study folder belongs to: a fleet's folder, else results."""
-    m = re.match(r"results/evidence/fleets/fleet\d+", study)
+    """The study root a study folder belongs to: its fleet's or setting's folder, else
+    results."""
+    m = ROOT_PREFIX.match(study)
     return m[0] if m else "results"
 
 
@@ -150,7 +252,9 @@ def root_systems_param(wildcards):
     return root_systems(wildcard_root(wildcards))
 
 
-FLEET_SYSTEMS = list(range(1, int(FLEETS["machines"]) + 1)) if FLEET_SEEDS else []
+FLEET_SYSTEMS = (
+    list(range(1, int(FLEETS["machines"]) + 1)) if FLEET_SEEDS or DIFFICULTY_FLEET_SEEDS else []
+)
 
 
 wildcard_constraints:
@@ -162,8 +266,10 @@ wildcard_constraints:
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model",
-    study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+)?",
-    root=r"results(/evidence/fleets/fleet\d+|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*)?",
+    study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
+    + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)?",
+    root=r"results(/evidence/fleets/fleet\d+"
+    + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)?",
     fidelity=r"approximate|plant|consistent(-[a-z0-9_]+)?",
     lam=r"[0-9.]+",
 
@@ -335,16 +441,18 @@ def sim_only_shards(wildcards):
 
 
 def label_solver(wildcards):
-    """The compiled NLP of the simulated set's labels at a fidelity."""
-    sim = fidelity_simulator(wildcards.fidelity)
+    """The compiled NLP of the simulated set's labels at a fidelity (of the job's study
+    root)."""
+    sim = fidelity_simulator(wildcards.fidelity, wildcard_root(wildcards))
     if sim["fidelity"] == "consistent":
         return drive_solver(priors(sim)["delay_ticks"])
     return solver("control_step", config["simulator"]["ocp_substeps"])
 
 
 def simulator_rollouts(wildcards):
-    """Compiled rollouts of the virtual machines at a fidelity."""
-    sim = {**config, "simulator": fidelity_simulator(wildcards.fidelity)}
+    """Compiled rollouts of the virtual machines at a fidelity (of the job's study root)."""
+    root = wildcard_root(wildcards)
+    sim = {**root_config(root), "simulator": fidelity_simulator(wildcards.fidelity, root)}
     return [rollout(s) for s in rollout_structures(sim)]
 
 
@@ -390,6 +498,15 @@ PRIOR_METHODS = [  # the prior-shift sweep: the consistent network and drive_mod
 
 
 FLEET_METHODS = [m for m in SPLIT_METHODS if m != burner_method("plant", FIDELITY)]
+# Table I along the difficulty, at a level other than the calibrated one: the paper's two
+# approaches, the consistent network and the two references (the calibrated level runs all).
+LEVEL_METHODS = [
+    "direct",
+    burner_method("approximate", FIDELITY),
+    burner_method("consistent", FIDELITY),
+    "oracle",
+    "true_model",
+]
 
 
 def is_shared(method):
@@ -479,10 +596,11 @@ def prediction_pairs(wildcards):
     return [list(p) for p in validation(wildcards.study)]
 
 
-def drive_prior(method):
-    """The drive prior of a drive_model method: simulator/consistent, or a prior of the sweep."""
+def drive_prior(method, root="results"):
+    """The drive prior of a drive_model method at a study root: simulator/consistent, or a
+    prior of the sweep."""
     name = method.partition("-")[2]
-    return fidelity_simulator(f"consistent-{name}" if name else "consistent")["consistent"]
+    return fidelity_simulator(f"consistent-{name}" if name else "consistent", root)["consistent"]
 
 
 def machine_delays(root="results"):
@@ -502,7 +620,7 @@ def predict_extra(wildcards):
         "model": config["model"],
     }
     if method.startswith("drive_model"):
-        return {**drive, "prior": drive_prior(method)}
+        return {**drive, "prior": drive_prior(method, wildcard_root(wildcards))}
     if method == "true_model":
         root = wildcard_root(wildcards)
         return {
@@ -545,7 +663,7 @@ def predict_inputs(wildcards):
             "burner": root_burner_runs(wildcards),
         }
     if method.startswith("drive_model"):
-        return {"drive": [drive_solver(drive_prior(method)["delay_ticks"])]}
+        return {"drive": [drive_solver(drive_prior(method, root)["delay_ticks"])]}
     if method == "true_model":
         return {"drive": [drive_solver(d) for d in machine_delays(root)]}
     if method == "transfer":
@@ -596,17 +714,35 @@ def study_key(wildcards):
     return {"seed": int(m[1]), "k": int(m[2])}
 
 
+def own_machines(root):
+    """Whether a study root's machines are the config's own (at some difficulty setting), not
+    a generated fleet."""
+    return root == "results" or re.fullmatch(r"results/evidence/difficulty/[^/]+", root) is not None
+
+
+def level_only(root):
+    """Whether a study root is at a difficulty setting other than the calibrated one."""
+    m = re.match(r"results/evidence/difficulty/([^/]+)", root)
+    return m is not None and m[1] != CALIBRATED
+
+
 def study_methods(wildcards):
     """The methods of a study's evidence table: all of Table I over splits at the default
-    fraction, the paper's two approaches at the others; a fleet's, those of the fleets."""
-    if root_of(wildcards.study) != "results":
+    fraction (on the study's machines at the calibrated setting too), the paper's two
+    approaches at the others; a generated fleet's, those of the fleets; at another difficulty
+    setting, those of Table I along the difficulty."""
+    root = root_of(wildcards.study)
+    if level_only(root):
+        return LEVEL_METHODS
+    if not own_machines(root):
         return FLEET_METHODS
     return SPLIT_METHODS if study_key(wildcards)["k"] == DEFAULT_K else FRACTION_METHODS
 
 
 def study_paper(wildcards):
-    """Whether the paper's values stand beside a study's Table I (its own machines only)."""
-    return PAPER_FLEET and root_of(wildcards.study) == "results"
+    """Whether the paper's values stand beside a study's Table I (its own machines only, at
+    any difficulty setting)."""
+    return PAPER_FLEET and own_machines(root_of(wildcards.study))
 
 
 def study_table_inputs(wildcards):
@@ -704,4 +840,11 @@ localrules:
     evidence_fleets,
     benchmark_difficulty,
     evidence_benchmark_difficulty,
+    calibration,
+    evidence_calibration,
+    calibrated_summary,
+    evidence_calibrated,
+    difficulty_summary,
+    fig_difficulty,
+    evidence_difficulty,
     evidence_rules,

@@ -283,8 +283,9 @@ rule evidence_fraction:
 
 rule evidence:
     """Everything of the evidence: precision curve, splits, fidelity check, fraction curve, the
-    hybrid diagnosis, who earns the saving (credit, priors, fleets, the rule), and how hard the
-    benchmark is."""
+    hybrid diagnosis, who earns the saving (credit, priors, fleets, the rule), how hard the
+    benchmark is, its calibration, and Table I at the calibrated difficulty and along the
+    difficulty once they are configured."""
     input:
         rules.evidence_precision.input,
         rules.evidence_splits.input,
@@ -302,3 +303,5 @@ rule evidence:
         expand("results/evidence/fleets_intervals.{ext}", ext=["png", "pdf"]),
         "results/evidence/rule_sensitivity.md",
         "results/evidence/benchmark_difficulty.md",
+        "results/evidence/calibration.md",
+        hardness_outputs(),

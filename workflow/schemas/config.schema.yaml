@@ -366,7 +366,7 @@ properties:
     additionalProperties: false
     required: [split_seeds, fidelities, precision_lams, fraction_tasks, fraction_splits,
                fidelity_machines, level, credit_methods, priors, fleets, rule_grid, bootstrap,
-               difficulty]
+               difficulty, calibration]
     properties:
       split_seeds:
         type: array
@@ -423,8 +423,18 @@ properties:
       difficulty:
         type: object
         additionalProperties: false
-        required: [settings]
+        required: [settings, levels, fleet_seeds]
         properties:
+          levels:
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            description: "settings of Table I along the difficulty, easiest first"
+          fleet_seeds:
+            type: array
+            items: {type: integer, minimum: 0}
+            uniqueItems: true
+            description: "generated fleets at each level (seeds of fleet/seed)"
           settings:
             type: object
             minProperties: 1
@@ -436,6 +446,30 @@ properties:
               properties:
                 mismatch: {$ref: "#/$defs/mismatch"}
                 variation: {$ref: "#/$defs/variation"}
+      calibration:
+        type: object
+        additionalProperties: false
+        required: [target_iterations, candidates, chosen, fleet_seeds]
+        description: "the fleet calibrated to the paper's benchmark (docs/evidence.md)"
+        properties:
+          target_iterations:
+            type: integer
+            minimum: 1
+            description: "benchmark iterations the example pair needs (paper: 7); at most ilc/iterations"
+          candidates:
+            type: array
+            items: {type: string}
+            minItems: 1
+            uniqueItems: true
+            description: "difficulty settings, in increasing difficulty; the rule takes the first match"
+          chosen:
+            type: [string, "null"]
+            description: "the calibration's pick, written from results/evidence/calibration.md"
+          fleet_seeds:
+            type: array
+            items: {type: integer, minimum: 0}
+            uniqueItems: true
+            description: "generated fleets at the chosen setting (seeds of fleet/seed)"
       rule_grid:
         type: object
         additionalProperties: false

@@ -107,7 +107,8 @@ def check_priors(config: dict) -> None:
 
 
 def check_evidence(config: dict) -> None:
-    """The evidence sweep: the default split among its splits, fractions the tasks allow."""
+    """The evidence sweep: the default split among its splits, fractions the tasks allow, a
+    calibration target the budget can reach among settings that exist."""
     ev = config["evidence"]
     if int(config["split"]["seed"]) not in [int(s) for s in ev["split_seeds"]]:
         raise ConfigError(f"config key 'evidence/split_seeds': {ev['split_seeds']} must include "
@@ -125,6 +126,23 @@ def check_evidence(config: dict) -> None:
     if len(fleets["train_systems"]) >= int(fleets["machines"]):
         raise ConfigError("config key 'evidence/fleets/train_systems': no machine of the fleets "
                           "is left to hold out")
+    calibration = ev["calibration"]
+    budget = int(config["ilc"]["iterations"])
+    if int(calibration["target_iterations"]) > budget:
+        raise ConfigError(f"config key 'evidence/calibration/target_iterations': "
+                          f"{calibration['target_iterations']} iterations are beyond the "
+                          f"ILC's budget (ilc/iterations = {budget})")
+    for i, name in enumerate(calibration["candidates"]):
+        if name not in ev["difficulty"]["settings"]:
+            raise ConfigError(f"config key 'evidence/calibration/candidates/{i}': {name!r} is "
+                              "not a setting of evidence/difficulty/settings")
+    for i, name in enumerate(ev["difficulty"]["levels"]):
+        if name not in ev["difficulty"]["settings"]:
+            raise ConfigError(f"config key 'evidence/difficulty/levels/{i}': {name!r} is not a "
+                              "setting of evidence/difficulty/settings")
+    if calibration["chosen"] is not None and calibration["chosen"] not in calibration["candidates"]:
+        raise ConfigError(f"config key 'evidence/calibration/chosen': {calibration['chosen']!r} "
+                          "is not among evidence/calibration/candidates")
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")

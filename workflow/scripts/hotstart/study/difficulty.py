@@ -114,3 +114,67 @@ def difficulty_markdown(table: pd.DataFrame, budget: int, example: str) -> str:
     return ("\n".join(lines) + f"\n\nIterations to converge of the benchmark ILC on every "
             f"machine-task pair; a run that never meets the rule within the {budget}-iteration "
             f"budget (or fails) counts as {budget + 1}.\n")
+
+
+def calibration_table(summary: pd.DataFrame, candidates: list[str],
+                      example_system: int) -> pd.DataFrame:
+    """Per calibration candidate (in the config's order) from a ``benchmark_difficulty`` table:
+    the example pair's iterations, the mean over the example's system and over the fleet, and
+    the runs that do not converge."""
+    rows = []
+    for name in candidates:
+        block = summary[summary["setting"] == name].set_index("system")
+        rows.append({
+            "setting": name,
+            "example_iterations": float(block.loc[str(example_system), "example_iterations"]),
+            "system_mean_iterations": float(block.loc[str(example_system), "mean_iterations"]),
+            "mean_iterations": float(block.loc["all", "mean_iterations"]),
+            "not_converged": int(block.loc["all", "not_converged"]),
+            "pairs": int(block.loc["all", "pairs"]),
+        })
+    return pd.DataFrame(rows)
+
+
+def calibrated_setting(table: pd.DataFrame, target: int, budget: int) -> tuple[str, str]:
+    """The calibration's pick from a ``calibration_table`` and why: the first candidate on which
+    the example pair needs exactly ``target`` iterations, else the first on which it needs at
+    least ``target`` and still converges within ``budget``. Raises ValueError when no candidate
+    is that hard."""
+    its = table["example_iterations"]
+    for mask, why in [(its == target, f"the first candidate on which the example needs exactly "
+                                      f"{target} iterations"),
+                      ((its >= target) & (its <= budget),
+                       f"no candidate needs exactly {target}; the first on which the example "
+                       f"needs at least {target} and converges")]:
+        if mask.any():
+            return str(table.loc[mask.idxmax(), "setting"]), why
+    raise ValueError(f"no calibration candidate makes the example need {target} iterations and "
+                     f"converge within the budget of {budget} (the example needs "
+                     f"{', '.join(f'{v:g}' for v in its)}): add candidates between")
+
+
+def check_chosen(chosen: str | None, pick: str, why: str) -> None:
+    """Refuse a config whose ``evidence/calibration/chosen`` is set and is not the pick."""
+    if chosen is not None and chosen != pick:
+        raise ValueError(f"config key 'evidence/calibration/chosen': {chosen!r} is not the "
+                         f"calibration's pick {pick!r} ({why}); the candidates' benchmark runs "
+                         "decide")
+
+
+def calibration_markdown(table: pd.DataFrame, target: int, pick: str, why: str,
+                         chosen: str | None, example: str, system: int) -> str:
+    """The calibration's candidates, its pick and the config's choice as Markdown."""
+    lines = ["| candidate | example iterations | system " + f"{system} mean | fleet mean | "
+             "not converged |", "| --- | --- | --- | --- | --- |"]
+    for row in table.itertuples():
+        mark = " (pick)" if row.setting == pick else ""
+        lines.append(f"| {row.setting}{mark} | {row.example_iterations:g} | "
+                     f"{row.system_mean_iterations:.2f} | {row.mean_iterations:.2f} | "
+                     f"{row.not_converged} of {row.pairs} |")
+    state = (f"The config's `evidence/calibration/chosen` is `{chosen}`, the rule's pick."
+             if chosen == pick else
+             "The config's `evidence/calibration/chosen` is not set yet: write the pick there "
+             "before any hot start on the calibrated fleet.")
+    return ("\n".join(lines) + f"\n\nTarget: the benchmark needs the paper's {target} iterations "
+            f"on the example pair ({example}). Pick: `{pick}`, {why}. {state}\n")
+
