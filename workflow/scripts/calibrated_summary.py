@@ -29,9 +29,12 @@ write_atomic(out.summary, summary.to_csv(index=False, float_format="%.6g"))
 own = summarize(study, float(params.level))  # one split: the value, no interval
 fleets = summary.rename(columns={"n_fleets": "n_splits"}).assign(paper=float("nan"))
 level = float(params.level)
+own_md = summary_markdown(own, list(study["system"].unique()), "split", level)
+own_md = (own_md.split("\n\nPercent:")[0] + "\n\nPercent, on the config's split (one study, no "
+          "interval); the paper's value in brackets.\n")
 text = [
     f"## The study's machines at `{params.setting}`\n",
-    summary_markdown(own, list(study["system"].unique()), "split", level),
+    own_md,
     f"\n## {len(params.seeds)} generated fleets of {params.machines} machines at "
     f"`{params.setting}` (seeds {', '.join(str(s) for s in params.seeds)})\n",
     summary_markdown(fleets, list(rows["system"].unique()), "fleet", level),
