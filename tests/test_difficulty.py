@@ -340,7 +340,8 @@ def level_rows() -> tuple[pd.DataFrame, pd.DataFrame]:
                 for system in ("1", "average"):
                     rows.append({"level": level, "unit": unit, "method": "burner",
                                  "fidelity": "consistent", "metric": metric, "system": system,
-                                 "value": value + shift, "n_not_converged": 1})
+                                 "value": value + shift, "n_not_converged": 1,
+                                 "paper": 44.0 if metric == "iterations_saved" else np.nan})
             bench.append({"level": level, "unit": unit, "mean_iterations": 3.0 + shift / 10
                           + (unit == "2"), "not_converged": int(unit == "2"), "pairs": 72})
     return pd.DataFrame(rows), pd.DataFrame(bench)
@@ -357,10 +358,16 @@ def test_table1_along_the_difficulty_is_over_fleets_with_the_study_beside():
     assert hard["benchmark_iterations_study"] == pytest.approx(5.0)
     assert (hard["benchmark_not_converged_fleets"], hard["benchmark_pairs_fleets"]) == (1, 144)
     md = along_markdown(out, "iterations_saved", {"burner/consistent": "Burner-run (c)"})
-    assert "| level | benchmark iterations: fleets (study) |" in md and "Burner-run (c)" in md
+    assert "| level | benchmark iterations: fleets (study) |" in md
+    assert "| Burner-run (c) (paper 44) |" in md
     assert "| hard | 5.50 (5.00) | 1 of 144 (0) | 35 [" in md and "(50) |" in md
+    assert "(paper" not in along_markdown(out, "initial_motion", {})
     fig = savings_figure(out, "hard")
     assert len(fig.axes) == 2 and fig.axes[0].get_xlabel().startswith("benchmark")
+    dotted = [line for line in fig.axes[0].get_lines() if line.get_linestyle() == ":"]
+    assert [line.get_ydata()[0] for line in dotted] == [44.0]
+    assert [t.get_text() for t in fig.axes[0].texts] == ["paper: burner-run 44%"]
+    assert not [line for line in fig.axes[1].get_lines() if line.get_linestyle() == ":"]
 
 
 def test_a_benchmark_row_charges_a_run_that_never_converges_as_budget_plus_one():

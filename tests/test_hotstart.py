@@ -229,6 +229,79 @@ def test_predict_without_a_network_imports_neither_torch_nor_sklearn(tmp_path, c
     assert doc["pairs"][0]["p"] == [1.0, 2.0, 3.0, 4.0]
 
 
+@pytest.mark.parametrize("method", ["mean", "copy"])
+def test_a_training_pair_that_never_converged_is_left_out_and_named(tmp_path, config, method):
+    import json
+
+    import pandas as pd
+
+    rows = [{"system": 2, "task": 1, "converged": True, "p1": 1.0, "p2": 2.0, "p3": 3.0,
+             "p4": 4.0},
+            {"system": 3, "task": 1, "converged": False, "p1": 9.0, "p2": 9.0, "p3": 9.0,
+             "p4": 9.0}]
+    pd.DataFrame(rows).to_csv(tmp_path / "dataset.csv", index=False)
+    np.savez(tmp_path / "theta_ref.npz",
+             sys2_task01=np.linspace(np.pi, 3 * np.pi, 150), sys3_task01=np.zeros(150))
+    split = {"train": [{"system": 2, "task": 1}, {"system": 3, "task": 1}],
+             "validation": [{"system": 3, "task": 2}]}
+    out = tmp_path / f"{method}.json"
+    run_rule_script(
+        "workflow/scripts/predict.py",
+        input={"dataset": str(tmp_path / "dataset.csv"),
+               "theta_ref": str(tmp_path / "theta_ref.npz")},
+        output={"out": str(out)}, log=[str(tmp_path / "predict.log")],
+        params={"split": split, "pairs": [[3, 2]], "tasks": config["tasks"],
+                "systems": [1, 2, 3]},
+        wildcards={"method": method})
+    doc = json.loads(out.read_text())
+    # system 3's own (unconverged) pair would be the copy donor of a system-3 pair
+    assert doc["pairs"][0]["p"] == [1.0, 2.0, 3.0, 4.0]
+    assert doc["training_pairs_not_converged"] == [{"system": 3, "task": 1}]
+
+
+def test_the_network_leaves_out_a_real_pair_that_never_converged(tmp_path, config):
+    import pandas as pd
+
+    from hotstart.learning.burner_data import network_datasets
+
+    n, k = 150, 10
+    rng = np.random.default_rng(0)
+    np.savez(tmp_path / "shard.npz", index=np.arange(k), burner=rng.normal(size=(k, n)),
+             task=np.tile([0.07, 48, 48], (k, 1)), p=rng.normal(size=(k, 4)),
+             theta_ref=rng.normal(size=(k, n)), params=rng.normal(size=(k, 2)),
+             success=np.ones(k, bool), status=np.zeros(k), param_names=np.array(["a", "b"]))
+    for system in (2, 3):
+        pd.DataFrame({"x_slider": rng.normal(size=n)}).to_csv(tmp_path / f"b{system}.csv",
+                                                              index=False)
+    rows = [{"system": s, "task": t, "converged": c, "p1": v, "p2": v, "p3": v, "p4": v}
+            for s, t, c, v in ((2, 1, True, 1.0), (3, 4, False, 9.0), (3, 5, True, 2.0))]
+    pd.DataFrame(rows).to_csv(tmp_path / "dataset.csv", index=False)
+    np.savez(tmp_path / "theta_ref.npz", **{f"sys{r['system']}_task{r['task']:02d}":
+                                            np.full(n, r["p1"]) for r in rows})
+    split = {"train": [{"system": r["system"], "task": r["task"]} for r in rows]}
+    real, train, _, counts = network_datasets(
+        [str(tmp_path / "shard.npz")], [str(tmp_path / "b2.csv"), str(tmp_path / "b3.csv")],
+        [2, 3], split, config["tasks"], str(tmp_path / "dataset.csv"),
+        str(tmp_path / "theta_ref.npz"),
+        {"holdout_fraction": 0.2, "seed": 1, "real_weight": 10.0})
+    assert real["p"][:, 0].tolist() == [1.0, 2.0]
+    assert counts["real_train"] == 2
+    assert counts["real_not_converged"] == [{"system": 3, "task": 4}]
+    assert train["weight"][-2:].tolist() == [10.0, 10.0]
+
+
+def test_usable_training_pairs_keeps_order_and_refuses_an_empty_set():
+    from hotstart.learning.training import usable_training_pairs
+
+    flags = {(2, 1): True, (2, 5): False, (3, 4): True}
+    assert usable_training_pairs(flags, [(3, 4), (2, 5), (2, 1)]) == ([(3, 4), (2, 1)], [(2, 5)])
+    assert usable_training_pairs(flags, []) == ([], [])
+    with pytest.raises(ValueError, match="none of the 1 training pairs"):
+        usable_training_pairs(flags, [(2, 5)])
+    with pytest.raises(ValueError, match="system 3 task 09: no benchmark run"):
+        usable_training_pairs(flags, [(3, 9)])
+
+
 def test_smoke_config_keeps_the_papers_split_shape():
     train, validation = split_pairs(load_config("smoke.yaml"))
     assert len(train) == 4 and {s for s, _ in train} == {2, 3} and len(validation) == 8

@@ -41,16 +41,24 @@ elif method.startswith("segment"):
         raise ValueError("segment predictions: the benchmark runs are not the validation pairs")
     doc = predict.predict_segment(method, first, last, pairs, float(method.removeprefix("segment")))
 elif method in ("mean", "copy", "oracle"):
-    from hotstart.learning.training import converged_targets
+    from hotstart.learning.training import (
+        converged_flags,
+        converged_targets,
+        pair_records,
+        usable_training_pairs,
+    )
 
     table, refs = pd.read_csv(inp.dataset), np.load(inp.theta_ref)
     if method == "oracle":
         doc = predict.predict_oracle(*converged_targets(table, refs, pairs, False), pairs)
-    elif method == "copy":
-        doc = predict.predict_copy(*converged_targets(table, refs, train), train, pairs,
-                                   params.tasks)
     else:
-        doc = predict.predict_mean(*converged_targets(table, refs, train), pairs)
+        train, dropped = usable_training_pairs(converged_flags(table), train)
+        if method == "copy":
+            doc = predict.predict_copy(*converged_targets(table, refs, train), train, pairs,
+                                       params.tasks)
+        else:
+            doc = predict.predict_mean(*converged_targets(table, refs, train), pairs)
+        doc["training_pairs_not_converged"] = pair_records(dropped)
 elif method.startswith("drive_model") or method == "true_model":
     from hotstart.control.drive_ocp import DriveControlStep
     from hotstart.control.model import ModelParams
@@ -76,6 +84,7 @@ elif method.startswith("drive_model") or method == "true_model":
 elif method == "transfer":
     from hotstart.control.model import ModelParams
     from hotstart.control.ocp import ControlStep
+    from hotstart.learning.training import pair_records, usable_training_pairs
     from hotstart.study.runfile import load
 
     ex = params.extra
@@ -84,9 +93,12 @@ elif method == "transfer":
     runs = [load(path) for path in inp.train_runs]
     if [(r["system"], r["task"]) for r in runs] != train:
         raise ValueError("transfer predictions: the benchmark runs are not the training pairs")
+    train, dropped = usable_training_pairs(
+        {(r["system"], r["task"]): bool(r["converged"]) for r in runs}, train)
     donor_alpha = {(r["system"], r["task"]): np.asarray(r["alpha"][-1]) for r in runs}
     doc = predict.predict_transfer(step, ModelParams.from_dict(ex["model"]), donor_alpha, train,
                                    pairs, params.tasks)
+    doc["training_pairs_not_converged"] = pair_records(dropped)
 else:
     raise ValueError(f"unknown hot-start method {method!r}")
 write_atomic(snakemake.output[0], json.dumps(doc) + "\n")  # noqa: F821

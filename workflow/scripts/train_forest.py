@@ -14,14 +14,21 @@ import pandas as pd  # noqa: E402
 
 from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.learning.forest import forest_inputs, train_direct  # noqa: E402
-from hotstart.learning.training import converged_targets  # noqa: E402
+from hotstart.learning.training import (  # noqa: E402
+    converged_flags,
+    converged_targets,
+    pair_records,
+    usable_training_pairs,
+)
 
 params = snakemake.params  # noqa: F821
-pairs = [(d["system"], d["task"]) for d in params.split["train"]]
-p, theta_ref = converged_targets(pd.read_csv(snakemake.input.dataset),  # noqa: F821
-                                 np.load(snakemake.input.theta_ref), pairs)  # noqa: F821
+table = pd.read_csv(snakemake.input.dataset)  # noqa: F821
+pairs, dropped = usable_training_pairs(
+    converged_flags(table), [(d["system"], d["task"]) for d in params.split["train"]])
+p, theta_ref = converged_targets(table, np.load(snakemake.input.theta_ref), pairs)  # noqa: F821
 x = forest_inputs([params.tasks[t - 1] for _, t in pairs], [s for s, _ in pairs])
 model = train_direct(x, p, theta_ref, params.forest)
+model.info["training_pairs_not_converged"] = pair_records(dropped)
 buf = io.BytesIO()
 joblib.dump(model, buf)
 write_atomic(snakemake.output.model, buf.getvalue())  # noqa: F821

@@ -86,11 +86,20 @@ def real_training_pairs(pairs: list[tuple[int, int]], burners: dict[int, np.ndar
 def network_datasets(simulated: list[str], burner: list[str], systems: list[int], split: dict,
                      tasks: list[dict], dataset: str, theta_ref: str, settings: dict
                      ) -> tuple[dict, dict, dict, dict]:
-    """(real, train, holdout, counts) of the network from the workflow's files."""
-    pairs = [(d["system"], d["task"]) for d in split["train"]]
+    """(real, train, holdout, counts) of the network from the workflow's files.
+
+    The training pairs whose benchmark never converged are left out (``training.
+    usable_training_pairs``) and named in ``counts``.
+    """
+    from .training import converged_flags, pair_records, usable_training_pairs
+
+    table = pd.read_csv(dataset)
+    pairs, dropped = usable_training_pairs(
+        converged_flags(table), [(d["system"], d["task"]) for d in split["train"]])
     burners = load_burner_runs(dict(zip(systems, burner, strict=True)))
-    real = real_training_pairs(pairs, burners, tasks, pd.read_csv(dataset), np.load(theta_ref))
+    real = real_training_pairs(pairs, burners, tasks, table, np.load(theta_ref))
     train, holdout, counts = training_sets(load_shards(simulated), real, settings)
+    counts["real_not_converged"] = pair_records(dropped)
     return real, train, holdout, counts
 
 

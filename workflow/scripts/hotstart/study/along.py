@@ -22,8 +22,9 @@ def along_difficulty(rows: pd.DataFrame, benchmarks: pd.DataFrame, level: float)
     iterations (over every pair, non-converged as budget + 1) and its non-converged runs, over
     the fleets and on the study's machines.
 
-    ``rows``: tidy Table I rows with columns ``level`` and ``unit`` (a fleet seed, or "study");
-    ``benchmarks``: per level and unit, ``mean_iterations``, ``not_converged`` and ``pairs``.
+    ``rows``: tidy Table I rows with columns ``level`` and ``unit`` (a fleet seed, or "study"),
+    and ``paper`` where Table I has the paper's value; ``benchmarks``: per level and unit,
+    ``mean_iterations``, ``not_converged`` and ``pairs``.
     """
     from .evidence import t_interval
 
@@ -49,6 +50,8 @@ def along_difficulty(rows: pd.DataFrame, benchmarks: pd.DataFrame, level: float)
             "benchmark_pairs_fleets": int(bf["pairs"].sum()),
             "benchmark_not_converged_study": (int(bs["not_converged"].iloc[0]) if len(bs)
                                               else 0),
+            "paper": (float(block["paper"].dropna().iloc[0]) if "paper" in block
+                      and block["paper"].notna().any() else np.nan),
             "interval": f"t, {100 * level:g}%, over fleets",
         })
     return pd.DataFrame(out)
@@ -65,11 +68,17 @@ def benchmark_row(table: pd.DataFrame, budget: int) -> dict:
 def along_markdown(table: pd.DataFrame, metric: str, names: dict[str, str]) -> str:
     """One metric of ``along_difficulty`` as Markdown: a row per level, the benchmark's
     iterations, then each method's mean [interval] over fleets (the study's machines' value in
-    brackets)."""
+    brackets); the paper's average in a method's heading where Table I has it."""
     block = table[table["metric"] == metric]
     methods = list(dict.fromkeys(zip(block["method"], block["fidelity"].fillna(""), strict=True)))
+
+    def heading(m: str, f: str) -> str:
+        name = names.get(f"{m}/{f}" if f else m, f"{m} ({f})" if f else m)
+        paper = _paper(block, m, f)
+        return name if np.isnan(paper) else f"{name} (paper {paper:.0f})"
+
     head = ["level", "benchmark iterations: fleets (study)", "benchmark not converged",
-            *[names.get(f"{m}/{f}" if f else m, f"{m} ({f})" if f else m) for m, f in methods]]
+            *[heading(m, f) for m, f in methods]]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for name, rows in block.groupby("level", sort=False):
         first = rows.iloc[0]
@@ -92,12 +101,22 @@ def along_markdown(table: pd.DataFrame, metric: str, names: dict[str, str]) -> s
     return "\n".join(lines) + "\n"
 
 
+def _paper(block: pd.DataFrame, method: str, fidelity: str) -> float:
+    """The paper's value of a method in ``block`` (NaN when the paper has none)."""
+    if "paper" not in block:
+        return np.nan
+    rows = block[(block["method"] == method) & (block["fidelity"].fillna("") == fidelity)]
+    values = rows["paper"].dropna()
+    return float(values.iloc[0]) if len(values) else np.nan
+
+
 def savings_figure(table: pd.DataFrame, calibrated: str = "",
                    level: float = 0.95) -> plt.Figure:
     """Each method's iterations saved and initial motion (average column, mean and interval at
     ``level`` over fleets) against the benchmark's mean iterations of each difficulty level;
-    the calibrated level marked. A method without fleets (the study's machines only) is left
-    out."""
+    the calibrated level marked, and the paper's averages as grey dotted lines (one per paper
+    method: every burner-run fidelity shares the paper's burner-run value). A method without
+    fleets (the study's machines only) is left out."""
     from .evidence import level_label
     from .figures import method_label, plt  # the study's figure backend and style
 
@@ -108,6 +127,7 @@ def savings_figure(table: pd.DataFrame, calibrated: str = "",
                                      strict=True)))
     for ax, (metric, ylabel) in zip(axes, metrics, strict=True):
         block = table[table["metric"] == metric]
+        papers: dict[str, float] = {}
         for k, (method, fidelity) in enumerate(methods):
             rows = block[(block["method"] == method) & (block["fidelity"].fillna("") == fidelity)]
             if rows["fleets_mean"].isna().all():
@@ -118,14 +138,22 @@ def savings_figure(table: pd.DataFrame, calibrated: str = "",
                              rows["fleets_ci_high"].to_numpy() - y])
             ax.errorbar(x, y, yerr=np.nan_to_num(err), marker="o", ms=4, capsize=2, lw=1,
                         color=f"C{k % 10}", label=method_label(method, fidelity))
+            paper = _paper(block, method, fidelity)
+            if not np.isnan(paper):
+                papers.setdefault(method_label(method), paper)
+        for name, paper in papers.items():
+            ax.axhline(paper, color="0.35", ls=":", lw=1)
+            ax.annotate(f"paper: {name} {paper:.0f}%", (0.99, paper), xycoords=("axes fraction",
+                        "data"), ha="right", va="bottom", fontsize=7, color="0.35")
         if calibrated and (block["level"] == calibrated).any():
             ax.axvline(block[block["level"] == calibrated]["benchmark_iterations_fleets"].iloc[0],
                        color="0.4", ls="--", lw=0.8, label=f"calibrated ({calibrated})")
         ax.axhline(0, color="0.3", lw=0.8)
         ax.set_xlabel("benchmark: mean iterations over the level's fleets")
         ax.set_ylabel(ylabel)
-    axes[0].legend(fontsize=7, loc="best")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="center right")
     fig.suptitle(f"Table I along the difficulty (average column; {level_label(level)} "
                  "intervals over fleets)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 0.83, 1))
     return fig
