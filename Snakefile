@@ -24,6 +24,8 @@ include: "workflow/rules/evidence.smk"
 include: "workflow/rules/credit_common.smk"
 include: "workflow/rules/credit.smk"
 include: "workflow/rules/difficulty.smk"
+include: "workflow/rules/reading_common.smk"
+include: "workflow/rules/reading.smk"
 
 
 rule all:

@@ -356,3 +356,18 @@ evidence:
     # generated fleets of these seeds at the chosen setting: the seeds of evidence/fleets, so
     # that each fleet's machines are those of its seed there, stretched (paired by fleet).
     fleet_seeds: [101, 102, 103, 104, 105]
+  # Half the way to the true model (evidence_reading; docs/evidence.md, "Reading the machine"):
+  # how much of what reading a machine's burner run is worth (true_model) each start gets.
+  reading:
+    # `identified`: the consistent simulator's parameters (mechanics, k_t, Coulomb friction,
+    # drive lag, play) fitted to a machine's burner run by maximum a posteriori least squares
+    # under simulator/consistent's priors, within `sigmas` prior standard deviations of the prior
+    # mean (clipped where the simulator clips its draws), at most `max_evaluations` simulated runs
+    # per delay besides the finite-difference Jacobians'; the delay by fitting every integer of
+    # `delay_ticks` (inclusive; it must contain the prior's). Then the consistent labels' control
+    # step on the fitted machine, per task.
+    identification: {delay_ticks: [0, 4], sigmas: 5.0, max_evaluations: 400}
+    # Held-out virtual machines of the consistent simulator on which the fit is held against a
+    # known truth: machine i from the stream SeedSequence([simulator/seed, i, 2]), which neither
+    # the simulated set ([seed, i]) nor the label check ([seed, i, 1]) uses.
+    virtual_machines: 24

@@ -199,12 +199,17 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
     # drive solvers and rollouts of delays 1, 2, 3; the difficulty's rollouts of delay 4 and of
-    # a disturbed machine (its delay 3 is the priors' already)
-    "build_solver": 3 + 3, "build_rollout": 2 + 2 + 2,
+    # a disturbed machine (its delay 3 is the priors' already); the identification's drive
+    # solvers of delays 0 and 4 and its 5 rollouts without the encoder (delays 0-4)
+    "build_solver": 3 + 3 + 2, "build_rollout": 2 + 2 + 2 + 5,
     "hybrid_predict": 6, "hybrid_table": 1,
     "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,
     "prior_shift": 1, "fig_prior_shift": 1, "fleets_summary": 1, "credit_fleets": 1,
     "fig_fleets": 1,
+    # the reading evidence: a fit per machine of the study and of each fleet, 24 virtual
+    # machines, the gap tables' studies (the splits' and the fleets')
+    "identify": 3 * (1 + FLEETS), "identify_virtual": 24, "predict_identified": 1 + FLEETS,
+    "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
 }
 
 
@@ -219,9 +224,10 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # the segment and the mean (8 each), the 4 shared methods (oracle, drive_model, true_model,
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
-    # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs.
+    # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs;
+    # identified on the 10 pairs validated in some split and on each fleet's 8.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
-                                      + 8 * (10 * HARD + 9 * HARD_FLEETS))
+                                      + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

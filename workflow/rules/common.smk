@@ -14,6 +14,7 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.base.closure import module_closure, module_path  # noqa: E402
+from hotstart.learning.identify import fit_structures  # noqa: E402
 from hotstart.learning.simulator import (  # noqa: E402
     burner_method,
     method_fidelity,
@@ -265,7 +266,7 @@ wildcard_constraints:
     substeps=r"\d+",
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
-    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model",
+    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)?",
     root=r"results(/evidence/fleets/fleet\d+"
@@ -511,7 +512,9 @@ LEVEL_METHODS = [
 
 def is_shared(method):
     """Methods whose starts need no split: one run per pair, shared by every study."""
-    return method in ("oracle", "true_model", "burner_sim_only") or method.startswith("drive_model")
+    return method in ("oracle", "true_model", "identified", "burner_sim_only") or method.startswith(
+        "drive_model"
+    )
 
 
 FRACTION_METHODS = ["direct", "burner"]
@@ -777,6 +780,13 @@ FIGURES = [
     "fig7_network",
     "fig8_hotstart",
     "network_loss",
+]
+
+
+READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidence`
+    "results/evidence/reading/identification.md",
+    "results/evidence/reading/gap_splits.md",
+    "results/evidence/reading/gap_fleets.md",
 ]
 
 

@@ -284,8 +284,8 @@ rule evidence_fraction:
 rule evidence:
     """Everything of the evidence: precision curve, splits, fidelity check, fraction curve, the
     hybrid diagnosis, who earns the saving (credit, priors, fleets, the rule), how hard the
-    benchmark is, its calibration, and Table I at the calibrated difficulty and along the
-    difficulty once they are configured."""
+    benchmark is, its calibration, Table I at the calibrated difficulty and along the
+    difficulty once they are configured, and how far each start is from reading the machine."""
     input:
         rules.evidence_precision.input,
         rules.evidence_splits.input,
@@ -305,3 +305,4 @@ rule evidence:
         "results/evidence/benchmark_difficulty.md",
         "results/evidence/calibration.md",
         hardness_outputs(),
+        READING_OUTPUTS,

@@ -366,7 +366,7 @@ properties:
     additionalProperties: false
     required: [split_seeds, fidelities, precision_lams, fraction_tasks, fraction_splits,
                fidelity_machines, level, credit_methods, priors, fleets, rule_grid, bootstrap,
-               difficulty, calibration]
+               difficulty, calibration, reading]
     properties:
       split_seeds:
         type: array
@@ -485,3 +485,32 @@ properties:
           samples: {type: integer, minimum: 10}
           seed: {type: integer, minimum: 0}
           level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      reading:
+        type: object
+        additionalProperties: false
+        required: [identification, virtual_machines]
+        description: "reading a machine from its burner run (evidence_reading)"
+        properties:
+          identification:
+            type: object
+            additionalProperties: false
+            required: [delay_ticks, sigmas, max_evaluations]
+            properties:
+              delay_ticks:
+                type: array
+                items: {type: integer, minimum: 0}
+                minItems: 2
+                maxItems: 2
+                description: "[lowest, highest] delay tried, in controller ticks; contains the prior's"
+              sigmas:
+                type: number
+                exclusiveMinimum: 0
+                description: "search range: prior mean +- this many prior standard deviations"
+              max_evaluations:
+                type: integer
+                minimum: 10
+                description: "simulated runs per delay at most"
+          virtual_machines:
+            type: integer
+            minimum: 1
+            description: "held-out virtual machines of the consistent simulator"

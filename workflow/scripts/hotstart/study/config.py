@@ -143,6 +143,18 @@ def check_evidence(config: dict) -> None:
     if calibration["chosen"] is not None and calibration["chosen"] not in calibration["candidates"]:
         raise ConfigError(f"config key 'evidence/calibration/chosen': {calibration['chosen']!r} "
                           "is not among evidence/calibration/candidates")
+    lo, hi = (int(d) for d in ev["reading"]["identification"]["delay_ticks"])
+    delays = [("simulator/consistent", config["simulator"]["consistent"]["delay_ticks"]),
+              *((f"evidence/priors/{name}", shift["delay_ticks"])
+                for name, shift in ev["priors"].items() if "delay_ticks" in shift)]
+    if lo > hi:
+        raise ConfigError(f"config key 'evidence/reading/identification/delay_ticks': "
+                          f"[{lo}, {hi}] is not a range (lowest first)")
+    for key, delay in delays:
+        if not lo <= int(delay) <= hi:
+            raise ConfigError(f"config key 'evidence/reading/identification/delay_ticks': "
+                              f"[{lo}, {hi}] does not contain the prior's delay of {delay} "
+                              f"ticks ({key}/delay_ticks)")
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")

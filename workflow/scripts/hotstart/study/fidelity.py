@@ -25,19 +25,11 @@ from ..control.drive_ocp import DriveControlStep
 from ..control.ilc import ILCSettings, constraint_violation, run_ilc
 from ..control.model import ModelParams
 from ..control.ocp import ControlStep, CorrectionStep
-from ..control.plant import Plant, PlantParams, Structure
+from ..control.plant import Plant
 from ..control.tasks import Task
-from ..learning.simulator import draw_machine, draw_task, plant_substeps, virtual_plant
+from ..learning.identify import config_plant
+from ..learning.simulator import draw_machine, draw_task, virtual_plant
 from .pairs import converged_at
-
-
-def _plant(machine: PlantParams, config: dict, rollouts: dict[str, str]) -> Plant:
-    sim = config["simulation"]
-    steps = plant_substeps(machine, int(sim["substeps_per_tick"]))
-    nominal = config["model"]
-    return Plant(machine, int(config["N"]), float(config["dt"]), int(sim["ticks_per_sample"]),
-                 steps, sim["reference_hold"], (float(nominal["l1"]), float(nominal["l2"])),
-                 rollouts.get(Structure.of(machine, steps).key))
 
 
 def check_labels(config: dict, machines: int, label: ControlStep, drive: DriveControlStep,
@@ -72,7 +64,7 @@ def check_labels(config: dict, machines: int, label: ControlStep, drive: DriveCo
         no_play = dataclasses.replace(machine, play=0.0, cpr=0)
         plain = label.solve(task, model)
         own = drive.solve(task, machine, geometry=geometry)
-        plants = {name: _plant(m, config, rollouts) for name, m in
+        plants = {name: config_plant(config, m, rollouts) for name, m in
                   (("approximate", approximate), ("plant", machine), ("no_play", no_play))}
         benchmark = {name: iterations(task, plants[name], None)
                      for name in ("approximate", "plant")}

@@ -1,0 +1,194 @@
+# Half the way to the true model (evidence, not in `all`): how much of what reading a machine's
+# burner run is worth (true_model) each start gets. Targets: evidence_identified (the fit, its
+# check on virtual machines, its Table I rows), evidence_reading (everything of it).
+
+
+rule identify:
+    """Fit the consistent simulator's parameters to one machine's burner run (``identified``)."""
+    input:
+        burner="{root}/burner/sys{system}.csv",
+        control=ILC_SOLVERS["control"],
+        rollouts=IDENTIFICATION_ROLLOUTS,
+    output:
+        "{root}/identified/sys{system}.json",
+    log:
+        "{root}/logs/identify/sys{system}.log",
+    benchmark:
+        "{root}/benchmarks/identify/sys{system}.tsv"
+    priority: STAGE_PRIORITY["models"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        code=library("learning.identify", "control.ocp", "base.runtime"),
+        config=identification_config,
+    script:
+        "../scripts/identify.py"
+
+
+rule identify_virtual:
+    """A held-out virtual machine of the consistent simulator: its burner run, fit and truth."""
+    input:
+        control=ILC_SOLVERS["control"],
+        rollouts=VIRTUAL_ROLLOUTS,
+    output:
+        "results/evidence/reading/virtual/vm{index}.json",
+    log:
+        "results/logs/identify_virtual/vm{index}.log",
+    benchmark:
+        "results/benchmarks/identify_virtual/vm{index}.tsv"
+    wildcard_constraints:
+        index=r"\d{3}",
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        code=library("learning.identify", "control.ocp", "base.runtime"),
+        config=identification_config,
+    script:
+        "../scripts/identify_virtual.py"
+
+
+rule predict_identified:
+    """The identified start of every pair of a study root: the consistent labels' control step
+    on each machine as its fit reads it."""
+    input:
+        drive=[drive_solver(d) for d in IDENTIFICATION_DELAYS],
+        fits=lambda wildcards: [
+            f"{wildcards.root}/identified/sys{s}.json" for s in root_systems(wildcards.root)
+        ],
+    output:
+        "{root}/predictions/identified.json",
+    log:
+        "{root}/logs/predict/identified.log",
+    benchmark:
+        "{root}/benchmarks/predict/identified.tsv"
+    priority: STAGE_PRIORITY["predictions"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library("study.predict", "learning.identify", "control.drive_ocp", "base.runtime"),
+        pairs=lambda wildcards: [
+            [s, t] for s in root_systems(wildcards.root) for t in task_numbers(config)
+        ],
+        tasks=config["tasks"],
+        delays=IDENTIFICATION_DELAYS,
+        config=identification_config,
+    script:
+        "../scripts/predict_identified.py"
+
+
+rule identification_summary:
+    """The fitted parameters against the truth: the study's and the fleets' machines, and the
+    held-out virtual machines; which parameters the burner run determines."""
+    input:
+        unpack(identification_inputs),
+    output:
+        rows="results/evidence/reading/identification.csv",
+        summary=report(
+            "results/evidence/reading/identification_summary.csv",
+            caption="../report/identification.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/identification.md",
+    log:
+        "results/logs/identification_summary.log",
+    benchmark:
+        "results/benchmarks/identification_summary.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.reading", "base.runtime"),
+        machines=identification_truths,
+    script:
+        "../scripts/identification_summary.py"
+
+
+rule reading_study_table:
+    """Table I of one study for the starts that read the machine (the gap table's rows)."""
+    input:
+        unpack(reading_study_inputs),
+    output:
+        "{study}/table1_reading.csv",
+    log:
+        "{study}/logs/table1_reading.log",
+    benchmark:
+        "{study}/benchmarks/table1_reading.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.table1", "study.runfile", "learning.simulator"),
+        split=study_params,
+        methods=READING_METHODS,
+        key=study_key,
+        fidelity=FIDELITY,
+        paper=study_paper,
+    script:
+        "../scripts/study_table.py"
+
+
+rule gap_table:
+    """How far each start is from true_model and from the consistent network, over the splits
+    or over the fleets."""
+    input:
+        tables=gap_tables,
+    output:
+        rows="results/evidence/reading/gap_{unit}_rows.csv",
+        csv=report(
+            "results/evidence/reading/gap_{unit}.csv",
+            caption="../report/gap.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/gap_{unit}.md",
+    log:
+        "results/logs/gap_table/{unit}.log",
+    benchmark:
+        "results/benchmarks/gap_table/{unit}.tsv"
+    wildcard_constraints:
+        unit="splits|fleets",
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.reading", "base.runtime"),
+        methods=GAP_LABELS,
+        reference="true_model",
+        network="burner/consistent",
+        scopes=CREDIT_SCOPES,
+        level=EVIDENCE["level"],
+        covers=gap_covers,
+    script:
+        "../scripts/gap_table.py"
+
+
+rule evidence_identified:
+    """Sub-target: the identified start, its check against the truth, its Table I rows."""
+    input:
+        READING_OUTPUTS,
+
+
+rule evidence_reading:
+    """Everything of the reading evidence (docs/evidence.md, "Reading the machine")."""
+    input:
+        rules.evidence_identified.input,

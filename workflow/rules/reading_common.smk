@@ -1,0 +1,89 @@
+# Helpers of reading.smk (the reading evidence): its roots, methods and inputs.
+
+IDENTIFICATION_ROLLOUTS = [rollout(s) for s in fit_structures(config)]  # every delay tried
+VIRTUAL_ROLLOUTS = sorted(  # the virtual machines' burner runs too, as the simulated set's
+    {
+        *IDENTIFICATION_ROLLOUTS,
+        *[
+            rollout(s)
+            for s in rollout_structures({**config, "simulator": fidelity_simulator("consistent")})
+        ],
+    }
+)
+IDENTIFICATION_DELAYS = [s.delay_ticks for s in fit_structures(config)]
+READING_ROOTS = ["results", *[fleet_root(s) for s in FLEET_SEEDS]]
+VIRTUAL_MACHINES = [f"{i:03d}" for i in range(int(EVIDENCE["reading"]["virtual_machines"]))]
+# The starts of the gap table (as rule predict names them, then as Table I's rows label them).
+READING_METHODS = [
+    "true_model",
+    "oracle",
+    "identified",
+    burner_method("consistent", FIDELITY),
+    "burner_sim_only",
+    "drive_model",
+]
+GAP_LABELS = [
+    "true_model",
+    "oracle",
+    "identified",
+    "burner/consistent",
+    "burner/consistent_sim_only",
+    "drive_model",
+]
+
+
+def identification_config(wildcards):
+    """The config parts a fit depends on: the burner run's, the consistent simulator's priors
+    (of the job's study root; the virtual machines are the config's own) and the fit's."""
+    root = wildcards.root if hasattr(wildcards, "root") else "results"
+    cfg = root_config(root)
+    return {
+        **{k: cfg[k] for k in ("N", "dt", "model", "simulation", "example_task")},
+        "ilc": {"model_substeps": cfg["ilc"]["model_substeps"]},
+        "simulator": fidelity_simulator("consistent", root),
+        "evidence": {"reading": EVIDENCE["reading"]},
+    }
+
+
+def identification_inputs(wildcards):
+    """Every machine's fit (the study's and the fleets') and the virtual machines'."""
+    return {
+        "fits": [f"{r}/identified/sys{s}.json" for r in READING_ROOTS for s in root_systems(r)],
+        "virtual": [f"results/evidence/reading/virtual/vm{i}.json" for i in VIRTUAL_MACHINES],
+    }
+
+
+def identification_truths(wildcards):
+    """The machines of the fits, in the order of identification_inputs: root and config entry."""
+    return [
+        {"root": r, "machine": m}
+        for r in READING_ROOTS
+        for m in sorted(root_config(r)["systems"], key=lambda m: int(m["id"]))
+    ]
+
+
+def reading_study_inputs(wildcards):
+    """Run files of a study's gap-table rows."""
+    return study_runs(wildcards.study, READING_METHODS)
+
+
+def gap_tables(wildcards):
+    """The per-study tables a gap table is made of: a split's each, or a fleet's each."""
+    if wildcards.unit == "splits":
+        return [f"{study_dir(seed, DEFAULT_K)}/table1_reading.csv" for seed in SPLIT_SEEDS]
+    return [f"{fleet_root(s)}/table1_reading.csv" for s in FLEET_SEEDS]
+
+
+def gap_covers(wildcards):
+    """Which variation a gap table's intervals cover."""
+    if wildcards.unit == "splits":
+        return (
+            "Over splits only the training tasks vary: the machines, the network seeds and the "
+            "simulator seed are the same in every split; the starts that need no split "
+            "(true_model, oracle, identified, burner/consistent_sim_only, drive_model) run "
+            "once per pair, so their values vary only by which pairs are validation pairs."
+        )
+    return (
+        "Over fleets the machines, the split, the network seed and the simulator seed vary "
+        "together; the simulator's priors are the config's in every fleet."
+    )

@@ -1,0 +1,148 @@
+"""The ``identified`` start's reading of a machine: its burner run fitted by identification.
+
+What the consistent simulator draws (mechanics and k_t about P-hat, Coulomb friction, drive lag,
+play; ``simulator.identification_prior``) is fitted to the machine's burner run by
+``control.identification.identify`` on the rigs' known closed loop (the PID, the play contact,
+the burner run's inputs), the delay by trying each integer of a range. No fleet data: a
+machine's burner run alone. The held-out virtual machines, on which the fit meets a known truth,
+are drawn as the consistent simulator draws its own, from streams of their own.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..control.identification import (
+    Identified,
+    Prior,
+    identify,
+    measurement_std,
+    with_parameters,
+)
+from ..control.model import ModelParams
+from ..control.plant import Plant, PlantParams, Structure
+from ..control.tasks import Task, tau_from_p
+from .burner import burner_run
+from .simulator import PERTURBED, draw_machine, plant_substeps, priors, virtual_plant
+
+VIRTUAL_STREAM = 2  # machine i of the held-out virtual machines: SeedSequence([seed, i, 2])
+
+
+def identification_prior(sim: dict, nominal: ModelParams, tick: float, substeps: int,
+                         sigmas: float) -> Prior:
+    """The consistent simulator's draws as the fit's prior: mechanics and k_t relative to P-hat,
+    Coulomb friction, drive lag and play (a parameter with a standard deviation of 0 is not
+    fitted). The search range is the mean +- ``sigmas`` standard deviations, clipped where the
+    simulator clips its draws (mechanics at 5% of P-hat, friction at 0, the lag at 3 RK4 steps
+    of a ``tick`` of ``substeps``); the play at a thousandth of its mean (the fit keeps the
+    play's structure)."""
+    prior = priors(sim)
+    rows = []  # name, mean, std, physical floor
+    for key in PERTURBED:
+        value = getattr(nominal, key)
+        rows.append((key, value, value * float(sim["relative_std"].get(key, 0.0)), 0.05 * value))
+    for key in ("tau_c", "f_c"):
+        rows.append((key, float(prior["friction_mean"][key]), float(prior["friction_std"][key]),
+                     0.0))
+    rows.append(("T_lag", float(prior["T_lag"][0]), float(prior["T_lag"][1]), 3 * tick / substeps))
+    rows.append(("play", float(prior["play"][0]), float(prior["play"][1]),
+                 1e-3 * float(prior["play"][0])))
+    rows = [r for r in rows if r[2] > 0]
+    mean = np.array([r[1] for r in rows])
+    std = np.array([r[2] for r in rows])
+    floor = np.array([r[3] for r in rows])
+    return Prior(names=tuple(r[0] for r in rows), mean=mean, std=std,
+                 lower=np.maximum(mean - sigmas * std, floor), upper=mean + sigmas * std)
+
+
+def identification_template(sim: dict, nominal: ModelParams) -> PlantParams:
+    """What the fit knows of every machine: the rigs' PID and play contact, P-hat's friction
+    smoothing; no encoder rounding (the fitted run is smooth in the parameters)."""
+    pid, ex, prior = sim["pid"], sim["plant_extras"], priors(sim)
+    return PlantParams(model=nominal, play=float(prior["play"][0]), k_play=float(ex["stiffness"]),
+                       c_play=float(ex["damping"]), T_lag=float(prior["T_lag"][0]),
+                       delay_ticks=int(prior["delay_ticks"]), Kp=float(pid["Kp"]),
+                       Ki=float(pid["Ki"]), Kd=float(pid["Kd"]), cpr=0)
+
+
+def fit_structures(config: dict) -> list[Structure]:
+    """The plant structures the fit simulates: play and lag, no encoder, each delay tried."""
+    lo, hi = config["evidence"]["reading"]["identification"]["delay_ticks"]
+    substeps = int(config["simulation"]["substeps_per_tick"])
+    return [Structure(d, substeps, True, True, False) for d in range(int(lo), int(hi) + 1)]
+
+
+def config_plant(config: dict, machine: PlantParams, rollouts: dict[str, str]) -> Plant:
+    """A virtual machine's closed loop as the config simulates it, with its compiled rollout
+    from ``rollouts`` (by structure key) where there is one."""
+    sim = config["simulation"]
+    steps = plant_substeps(machine, int(sim["substeps_per_tick"]))
+    nominal = config["model"]
+    return Plant(machine, int(config["N"]), float(config["dt"]), int(sim["ticks_per_sample"]),
+                 steps, sim["reference_hold"], (float(nominal["l1"]), float(nominal["l2"])),
+                 rollouts.get(Structure.of(machine, steps).key))
+
+
+def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray, np.ndarray],
+                   rollouts: dict[str, str] | None = None) -> Identified:
+    """The consistent simulator's parameters of the machine whose burner run is ``measured``.
+
+    ``config``: the study config, its ``simulator`` the consistent simulator's (its priors are
+    the fit's); ``default``: the burner run's (p, theta_ref); ``rollouts``: compiled rollouts by
+    structure key (``fit_structures``).
+    """
+    rollouts = rollouts or {}
+    sim = {**config["simulator"], "fidelity": "consistent"}
+    settings = config["evidence"]["reading"]["identification"]
+    nominal = ModelParams.from_dict(config["model"])
+    tps = int(config["simulation"]["ticks_per_sample"])
+    substeps = int(config["simulation"]["substeps_per_tick"])
+    prior = identification_prior(sim, nominal, float(config["dt"]) / tps, substeps,
+                                 float(settings["sigmas"]))
+    reference = Task.from_dict(config["example_task"])
+    p, theta_ref = default
+    tau_ff = tau_from_p(p, reference, int(config["N"]))
+
+    def simulate(machine: PlantParams) -> np.ndarray:
+        return config_plant(config, machine, rollouts).run(tau_ff, theta_ref).x_slider
+
+    lo, hi = (int(d) for d in settings["delay_ticks"])
+    return identify(measured, identification_template(sim, nominal), prior,
+                    list(range(lo, hi + 1)), simulate,
+                    measurement_std(int(sim["plant_extras"]["cpr"]), nominal.l1),
+                    int(settings["max_evaluations"]))
+
+
+def virtual_machine(config: dict, index: int) -> PlantParams:
+    """Held-out virtual machine ``index`` of the consistent simulator (its own stream)."""
+    sim = {**config["simulator"], "fidelity": "consistent"}
+    rng = np.random.default_rng(np.random.SeedSequence([int(sim["seed"]), int(index),
+                                                        VIRTUAL_STREAM]))
+    nominal = ModelParams.from_dict(config["model"])
+    model = draw_machine(sim, nominal, rng)
+    tps = int(config["simulation"]["ticks_per_sample"])
+    return virtual_plant(sim, model, rng, float(config["dt"]) / tps,
+                         int(config["simulation"]["substeps_per_tick"]))
+
+
+def virtual_burner_run(config: dict, machine: PlantParams, default: tuple[np.ndarray, np.ndarray],
+                       rollouts: dict[str, str] | None = None) -> np.ndarray:
+    """The burner run of a virtual machine, as the simulated set simulates its own."""
+    reference = Task.from_dict(config["example_task"])
+    return burner_run(config_plant(config, machine, rollouts or {}), *default, reference)
+
+
+def truth(machine: PlantParams, names: tuple[str, ...]) -> dict[str, float]:
+    """The named parameters of a machine (ModelParams fields, T_lag, play) and its delay."""
+    values = {**dataclasses.asdict(machine.model), "T_lag": machine.T_lag, "play": machine.play}
+    return {**{k: float(values[k]) for k in names}, "delay_ticks": int(machine.delay_ticks)}
+
+
+def fitted_machine(sim: dict, nominal: ModelParams, fit: dict) -> PlantParams:
+    """The machine as a fit document (``Identified.to_dict``) reads it."""
+    names = tuple(fit["parameters"])
+    return with_parameters(identification_template(sim, nominal), names,
+                           np.array([fit["parameters"][k] for k in names]),
+                           int(fit["delay_ticks"]))
