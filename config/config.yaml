@@ -367,7 +367,10 @@ evidence:
     # `delay_ticks` (inclusive; it must contain the prior's). Then the consistent labels' control
     # step on the fitted machine, per task.
     identification: {delay_ticks: [0, 4], sigmas: 5.0, max_evaluations: 400}
-    # Held-out virtual machines of the consistent simulator on which the fit is held against a
-    # known truth: machine i from the stream SeedSequence([simulator/seed, i, 2]), which neither
+    # The virtual validation set: held-out virtual machines of the consistent simulator, the fit
+    # held against their known truth and every start run through the ILC on them like a real
+    # pair, on these tasks of `tasks` (numbers; the example task among them). Machine i
+    # (1..virtual_machines) from the stream SeedSequence([simulator/seed, i, 2]), which neither
     # the simulated set ([seed, i]) nor the label check ([seed, i, 1]) uses.
     virtual_machines: 24
+    virtual_tasks: [1, 11, 24]

@@ -30,3 +30,4 @@ evidence:
   fleets: {seeds: [101, 102]}
   calibration: {fleet_seeds: [101, 102]}
   difficulty: {levels: [base, all_x1.3], fleet_seeds: [101]}
+  reading: {virtual_machines: 3, virtual_tasks: [1, 2]}

@@ -216,14 +216,70 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
     from test_workflow import job_counts
 
     counts = job_counts(plan)
-    # the study's 3 machines and each of the 2 smoke fleets' 3; 24 virtual machines
-    assert counts["identify"] == 3 * 3 and counts["identify_virtual"] == 24
-    assert counts["predict_identified"] == 3 and counts["gap_table"] == 2
+    # the study's 3 machines, each of the 2 smoke fleets' 3 and the smoke's 3 virtual machines
+    assert counts["identify"] == 3 * 3 + 3
+    assert counts["predict_identified"] == 3 + 1 and counts["gap_table"] == 2
     assert "results/evidence/fleets/fleet101/identified/sys1.json" in plan
+    # the virtual machines: benchmark and 5 starts on their 3 x 2 validation pairs, from the
+    # default split's networks
+    virtual = "results/evidence/reading/virtual"
+    assert plan.count(f"output: {virtual}/benchmark/sys") == 6
+    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 5
+    assert f"{virtual}/models" not in plan and f"{virtual}/simulated" not in plan
+    assert f"output: {virtual}/burner/sys3.csv" in plan
     # every delay of the range has its fit's rollout and its drive solver
     for d in range(5):
         assert f"rollout_d{d}_k10_play_lag.so" in plan
         assert f"drive_control_step_d{d}_rk2.so" in plan
+
+
+def test_virtual_machines_are_a_valid_root_config(config):
+    from hotstart.learning.identify import machine_entry, virtual_root_config
+
+    machine = PlantParams.from_config(config["systems"][2])
+    assert PlantParams.from_config(machine_entry(machine, 3)) == machine
+    cfg = virtual_root_config(config)
+    validate(cfg, SCHEMA)
+    n = config["evidence"]["reading"]["virtual_machines"]
+    assert [m["id"] for m in cfg["systems"]] == list(range(1, n + 1))
+    assert PlantParams.from_config(cfg["systems"][4]) == virtual_machine(config, 5)
+    assert cfg["tasks"] == config["tasks"]
+
+
+@pytest.mark.parametrize(
+    ("tasks", "message"),
+    [([1, 25], "'evidence/reading/virtual_tasks/1'"), ([1, 24], "the example task")],
+)
+def test_virtual_tasks_are_tasks_with_the_example_among_them(config_copy, tasks, message):
+    config_copy["evidence"]["reading"]["virtual_tasks"] = tasks
+    with pytest.raises(ConfigError, match=message):
+        validate(config_copy, SCHEMA)
+
+
+def test_virtual_summary_by_hand():
+    from hotstart.study.reading import virtual_markdown, virtual_summary
+
+    def run(iterations: int) -> dict:
+        return {"converged": True, "iterations_to_converge": iterations, "budget": 10}
+
+    pairs = [(1, 1), (2, 1)]
+    benchmark = {p: run(4) for p in pairs}
+    hot = {"true_model": {p: run(1) for p in pairs},
+           "net": {(1, 1): run(2), (2, 1): run(4)}}
+
+    def doc(p0: float) -> dict:
+        return {"pairs": [{"system": s, "task": t, "p": [p0, 0, 0, 0], "theta_ref": [0.0, 0.0]}
+                          for s, t in pairs]}
+
+    predictions = {"true_model": doc(0.0), "net": doc(2.0)}
+    summary = virtual_summary(benchmark, hot, predictions, "true_model", "net", 200, 1, 0.95)
+    row = summary.set_index("method")
+    assert row.loc["true_model", "saved"] == 75 and row.loc["net", "saved"] == 25
+    assert row.loc["true_model", "minus_network"] == 50
+    assert row.loc["net", "p_error"] == 1.0 and row.loc["true_model", "p_error"] == 0.0
+    # a bootstrap over the two machines: the network saves 50% on one, 0% on the other
+    assert row.loc["net", "saved_low"] == 0 and row.loc["net", "saved_high"] == 50
+    assert "| net | 25 [0, 50] |  | 0 of 2 |" in virtual_markdown(summary, "net")
 
 
 def test_identify_job_writes_a_fit_of_the_smoke_study(smoke):

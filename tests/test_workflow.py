@@ -186,13 +186,13 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
     # 10 methods of Table I over splits on the hard study, 9 on each fleet
-    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS,
+    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 4,  # 4 on the virtual set
     # 6 priors, each fleet's two fidelities, the hard study's three
     "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD,
     "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS,
-    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS + HARD_FLEETS),
-    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS),
+    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS + HARD_FLEETS) + 6,
+    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS) + 3,
     "benchmark_dataset": 1 + FLEETS + SETTINGS + HARD_FLEETS, "fleet": SETTINGS,
     "benchmark_difficulty": 1, "calibration": 1, "calibrated_summary": 1,
     "difficulty_summary": 1, "fig_difficulty": 1,
@@ -206,10 +206,12 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,
     "prior_shift": 1, "fig_prior_shift": 1, "fleets_summary": 1, "credit_fleets": 1,
     "fig_fleets": 1,
-    # the reading evidence: a fit per machine of the study and of each fleet, 24 virtual
-    # machines, the gap tables' studies (the splits' and the fleets')
-    "identify": 3 * (1 + FLEETS), "identify_virtual": 24, "predict_identified": 1 + FLEETS,
+    # the reading evidence: a fit per machine of the study, of each fleet and of the 3 virtual
+    # machines (their root), the gap tables' studies (the splits' and the fleets'), the virtual
+    # validation set's 3 burner runs and benchmark runs of its 3 x 2 pairs
+    "identify": 3 * (1 + FLEETS) + 3, "predict_identified": 1 + FLEETS + 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
+    "virtual_validation": 1,
 }
 
 
@@ -225,9 +227,11 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
     # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs;
-    # identified on the 10 pairs validated in some split and on each fleet's 8.
+    # identified on the 10 pairs validated in some split and on each fleet's 8; 5 starts on
+    # the virtual validation set's 6 pairs.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
-                                      + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS)
+                                      + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
+                                      + 5 * 6)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

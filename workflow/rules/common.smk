@@ -14,7 +14,7 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.base.closure import module_closure, module_path  # noqa: E402
-from hotstart.learning.identify import fit_structures  # noqa: E402
+from hotstart.learning.identify import fit_structures, virtual_root_config  # noqa: E402
 from hotstart.learning.simulator import (  # noqa: E402
     burner_method,
     method_fidelity,
@@ -159,6 +159,13 @@ def along_inputs(wildcards):
     }
 
 
+# The held-out virtual machines of the consistent simulator as a study root of their own, on a few
+# of the config's tasks (evidence/reading/virtual_tasks): every such pair a validation pair,
+# hot-started by the default split's networks (the reading evidence).
+VIRTUAL_ROOT = "results/evidence/reading/virtual"
+VIRTUAL_SYSTEMS = list(range(1, int(EVIDENCE["reading"]["virtual_machines"]) + 1))
+
+
 def fleet_root(seed):
     """The study root of the generated fleet with seed ``seed``."""
     return f"results/evidence/fleets/fleet{int(seed)}"
@@ -205,6 +212,10 @@ def root_config(root):
     machines drawn or set and validated (schema, cross-key checks) like written ones."""
     if root == "results":
         return config
+    if root == VIRTUAL_ROOT:
+        cfg = virtual_root_config(config)
+        validate_config(cfg, SCHEMA)
+        return cfg
     m = re.fullmatch(r"results/evidence/difficulty/([^/]+)(?:/fleets/fleet(\d+))?", root)
     if m is not None and m[1] in DIFFICULTY:
         where = f"evidence/difficulty/settings/{m[1]}"
@@ -226,7 +237,8 @@ def root_config(root):
 
 # A study folder under a root of its own (a fleet, a difficulty setting, a fleet at a setting).
 ROOT_PREFIX = re.compile(
-    r"results/evidence/(fleets/fleet\d+|difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)"
+    r"results/evidence/(fleets/fleet\d+|difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?"
+    r"|reading/virtual)"
 )
 
 
@@ -259,7 +271,7 @@ FLEET_SYSTEMS = (
 
 
 wildcard_constraints:
-    system="|".join(str(s) for s in sorted({*SYSTEMS, *FLEET_SYSTEMS})),
+    system="|".join(str(s) for s in sorted({*SYSTEMS, *FLEET_SYSTEMS, *VIRTUAL_SYSTEMS})),
     task="|".join(TASKS),
     step=r"control_step|correction_step|drive_control_step_d\d+",
     structure=r"d\d+_k\d+_[a-z_]+",
@@ -268,9 +280,9 @@ wildcard_constraints:
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
-    + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)?",
+    + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     root=r"results(/evidence/fleets/fleet\d+"
-    + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?)?",
+    + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     fidelity=r"approximate|plant|consistent(-[a-z0-9_]+)?",
     lam=r"[0-9.]+",
 
@@ -542,6 +554,10 @@ def study_split(study):
     """The split document of a study folder."""
     if study == "results":
         return SPLIT
+    if study == VIRTUAL_ROOT:  # nothing trains on the virtual machines: every pair validates
+        tasks = [int(t) for t in EVIDENCE["reading"]["virtual_tasks"]]
+        pairs = [{"system": s, "task": t} for s in VIRTUAL_SYSTEMS for t in tasks]
+        return {"train": [], "validation": pairs}
     if study == root_of(study):  # a fleet's own split
         return split_document(root_config(study))
     m = re.fullmatch(r"results/evidence/split(\d+)_k(\d+)", study)
@@ -593,7 +609,7 @@ def study_runs(study, methods):
 def prediction_pairs(wildcards):
     """The pairs a predictions document covers: every pair for the methods without a split,
     else the study's validation pairs."""
-    if is_shared(wildcards.method):
+    if is_shared(wildcards.method) and wildcard_root(wildcards) != VIRTUAL_ROOT:
         root = wildcard_root(wildcards)
         return [[s, t] for s in root_systems(root) for t in task_numbers(config)]
     return [list(p) for p in validation(wildcards.study)]
@@ -657,12 +673,12 @@ def predict_inputs(wildcards):
         return {"model": f"{study}/models/forest.joblib"}
     if method == "burner_sim_only":
         return {
-            "model": f"{root}/models/network_consistent_sim_only.pt",
+            "model": f"{network_root(root)}/models/network_consistent_sim_only.pt",
             "burner": root_burner_runs(wildcards),
         }
     if method.startswith("burner"):
         return {
-            "model": f"{study}/models/network_{method_fidelity(method, FIDELITY)}.pt",
+            "model": f"{network_root(study)}/models/network_{method_fidelity(method, FIDELITY)}.pt",
             "burner": root_burner_runs(wildcards),
         }
     if method.startswith("drive_model"):
@@ -676,6 +692,12 @@ def predict_inputs(wildcards):
             "benchmark": validation_runs("benchmark", study),
         }
     return root_dataset(wildcards)
+
+
+def network_root(study):
+    """Where a study's networks are trained: the study itself, but the default split's for the
+    virtual machines (they read the virtual machines' burner runs)."""
+    return "results" if study == VIRTUAL_ROOT else study
 
 
 def predict_code(wildcards):
@@ -787,6 +809,7 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/identification.md",
     "results/evidence/reading/gap_splits.md",
     "results/evidence/reading/gap_fleets.md",
+    "results/evidence/reading/virtual_validation.md",
 ]
 
 

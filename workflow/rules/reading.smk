@@ -29,32 +29,6 @@ rule identify:
         "../scripts/identify.py"
 
 
-rule identify_virtual:
-    """A held-out virtual machine of the consistent simulator: its burner run, fit and truth."""
-    input:
-        control=ILC_SOLVERS["control"],
-        rollouts=VIRTUAL_ROLLOUTS,
-    output:
-        "results/evidence/reading/virtual/vm{index}.json",
-    log:
-        "results/logs/identify_virtual/vm{index}.log",
-    benchmark:
-        "results/benchmarks/identify_virtual/vm{index}.tsv"
-    wildcard_constraints:
-        index=r"\d{3}",
-    conda:
-        STUDY_ENV
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=10,
-    params:
-        code=library("learning.identify", "control.ocp", "base.runtime"),
-        config=identification_config,
-    script:
-        "../scripts/identify_virtual.py"
-
-
 rule predict_identified:
     """The identified start of every pair of a study root: the consistent labels' control step
     on each machine as its fit reads it."""
@@ -78,9 +52,7 @@ rule predict_identified:
         runtime=10,
     params:
         code=library("study.predict", "learning.identify", "control.drive_ocp", "base.runtime"),
-        pairs=lambda wildcards: [
-            [s, t] for s in root_systems(wildcards.root) for t in task_numbers(config)
-        ],
+        pairs=identified_pairs,
         tasks=config["tasks"],
         delays=IDENTIFICATION_DELAYS,
         config=identification_config,
@@ -114,8 +86,42 @@ rule identification_summary:
     params:
         code=library("study.reading", "base.runtime"),
         machines=identification_truths,
+        virtual_root=VIRTUAL_ROOT,
     script:
         "../scripts/identification_summary.py"
+
+
+rule virtual_validation:
+    """Every start on the held-out virtual machines, run through the ILC like a real pair:
+    iterations saved and the label error against true_model."""
+    input:
+        unpack(virtual_inputs),
+    output:
+        csv=report(
+            "results/evidence/reading/virtual_validation.csv",
+            caption="../report/virtual_validation.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/virtual_validation.md",
+    log:
+        "results/logs/virtual_validation.log",
+    benchmark:
+        "results/benchmarks/virtual_validation.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.reading", "study.table1", "study.runfile", "base.runtime"),
+        pairs=validation(VIRTUAL_ROOT),
+        methods=VIRTUAL_METHODS,
+        reference="true_model",
+        network=burner_method("consistent", FIDELITY),
+        bootstrap=EVIDENCE["bootstrap"],
+    script:
+        "../scripts/virtual_validation.py"
 
 
 rule reading_study_table:
@@ -185,10 +191,16 @@ rule gap_table:
 rule evidence_identified:
     """Sub-target: the identified start, its check against the truth, its Table I rows."""
     input:
-        READING_OUTPUTS,
+        READING_OUTPUTS[:3],
+
+
+rule evidence_virtual:
+    """Sub-target: every start on the virtual validation set."""
+    input:
+        "results/evidence/reading/virtual_validation.md",
 
 
 rule evidence_reading:
     """Everything of the reading evidence (docs/evidence.md, "Reading the machine")."""
     input:
-        rules.evidence_identified.input,
+        READING_OUTPUTS,

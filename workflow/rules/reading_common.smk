@@ -1,18 +1,17 @@
 # Helpers of reading.smk (the reading evidence): its roots, methods and inputs.
 
 IDENTIFICATION_ROLLOUTS = [rollout(s) for s in fit_structures(config)]  # every delay tried
-VIRTUAL_ROLLOUTS = sorted(  # the virtual machines' burner runs too, as the simulated set's
-    {
-        *IDENTIFICATION_ROLLOUTS,
-        *[
-            rollout(s)
-            for s in rollout_structures({**config, "simulator": fidelity_simulator("consistent")})
-        ],
-    }
-)
 IDENTIFICATION_DELAYS = [s.delay_ticks for s in fit_structures(config)]
 READING_ROOTS = ["results", *[fleet_root(s) for s in FLEET_SEEDS]]
-VIRTUAL_MACHINES = [f"{i:03d}" for i in range(int(EVIDENCE["reading"]["virtual_machines"]))]
+# The starts run on the virtual validation set (the default split's networks), and the label
+# they are measured against.
+VIRTUAL_METHODS = [
+    "true_model",
+    "identified",
+    burner_method("consistent", FIDELITY),
+    "burner_sim_only",
+    "drive_model",
+]
 # The starts of the gap table (as rule predict names them, then as Table I's rows label them).
 READING_METHODS = [
     "true_model",
@@ -32,6 +31,14 @@ GAP_LABELS = [
 ]
 
 
+def identified_pairs(wildcards):
+    """The pairs of a study root's identified start: every pair, but the validation pairs of the
+    virtual machines (a few tasks each)."""
+    if wildcards.root == VIRTUAL_ROOT:
+        return [list(p) for p in validation(VIRTUAL_ROOT)]
+    return [[s, t] for s in root_systems(wildcards.root) for t in task_numbers(config)]
+
+
 def identification_config(wildcards):
     """The config parts a fit depends on: the burner run's, the consistent simulator's priors
     (of the job's study root; the virtual machines are the config's own) and the fit's."""
@@ -46,10 +53,10 @@ def identification_config(wildcards):
 
 
 def identification_inputs(wildcards):
-    """Every machine's fit (the study's and the fleets') and the virtual machines'."""
+    """Every machine's fit: the study's and the fleets' (fits), the virtual machines'."""
     return {
         "fits": [f"{r}/identified/sys{s}.json" for r in READING_ROOTS for s in root_systems(r)],
-        "virtual": [f"results/evidence/reading/virtual/vm{i}.json" for i in VIRTUAL_MACHINES],
+        "virtual": [f"{VIRTUAL_ROOT}/identified/sys{s}.json" for s in VIRTUAL_SYSTEMS],
     }
 
 
@@ -57,9 +64,17 @@ def identification_truths(wildcards):
     """The machines of the fits, in the order of identification_inputs: root and config entry."""
     return [
         {"root": r, "machine": m}
-        for r in READING_ROOTS
+        for r in [*READING_ROOTS, VIRTUAL_ROOT]
         for m in sorted(root_config(r)["systems"], key=lambda m: int(m["id"]))
     ]
+
+
+def virtual_inputs(wildcards):
+    """The virtual validation set's runs, and every start's predictions."""
+    return {
+        **study_runs(VIRTUAL_ROOT, VIRTUAL_METHODS),
+        "predictions": [f"{VIRTUAL_ROOT}/predictions/{m}.json" for m in VIRTUAL_METHODS],
+    }
 
 
 def reading_study_inputs(wildcards):

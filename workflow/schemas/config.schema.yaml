@@ -488,7 +488,7 @@ properties:
       reading:
         type: object
         additionalProperties: false
-        required: [identification, virtual_machines]
+        required: [identification, virtual_machines, virtual_tasks]
         description: "reading a machine from its burner run (evidence_reading)"
         properties:
           identification:
@@ -514,3 +514,9 @@ properties:
             type: integer
             minimum: 1
             description: "held-out virtual machines of the consistent simulator"
+          virtual_tasks:
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 1
+            uniqueItems: true
+            description: "task numbers the virtual machines do; the example task's among them"

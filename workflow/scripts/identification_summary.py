@@ -19,30 +19,23 @@ from hotstart.study.reading import (  # noqa: E402
 )
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
-
-
-def load(path: str) -> dict:
+groups: dict[str, tuple[list, list, list]] = {"machines": ([], [], []), "virtual": ([], [], [])}
+for path, entry in zip([*inp.fits, *inp.virtual], params.machines, strict=True):
     with open(path) as f:
-        return json.load(f)
-
-
-fits = [load(p) for p in inp.fits]
-truths, sources = [], []
-for fit, entry in zip(fits, params.machines, strict=True):
+        fit = json.load(f)
     if int(fit["system"]) != int(entry["machine"]["id"]):
-        raise ValueError(f"identification_summary: the fit of system {fit['system']} is paired "
-                         f"with machine {entry['machine']['id']} of {entry['root']}")
+        raise ValueError(f"identification_summary: the fit {path} is paired with machine "
+                         f"{entry['machine']['id']} of {entry['root']}")
+    fits, truths, sources = groups["virtual" if entry["root"] == params.virtual_root
+                                   else "machines"]
+    fits.append(fit)
     truths.append(truth(PlantParams.from_config(entry["machine"]), tuple(fit["parameters"])))
     sources.append(f"{entry['root']}/sys{fit['system']}")
-virtual = [load(p) for p in inp.virtual]
-rows = pd.concat([
-    identification_rows(fits, truths, "machines", sources),
-    identification_rows(virtual, [v["truth"] for v in virtual], "virtual",
-                        [f"virtual/vm{v['machine']:03d}" for v in virtual]),
-], ignore_index=True)
+rows = pd.concat([identification_rows(fits, truths, group, sources)
+                  for group, (fits, truths, sources) in groups.items()], ignore_index=True)
 summary = identification_summary(rows)
-failed = [s for s, f in zip(sources, fits, strict=True) if not f["success"]] + [
-    f"virtual/vm{v['machine']:03d}" for v in virtual if not v["success"]]
+failed = [s for _, (fits, _, sources) in groups.items()
+          for s, f in zip(sources, fits, strict=True) if not f["success"]]
 write_atomic(out.rows, rows.to_csv(index=False, float_format="%.6g"))
 write_atomic(out.summary, summary.to_csv(index=False, float_format="%.6g"))
 note = (f"\nFits that stopped without meeting least_squares' tolerances: {', '.join(failed)}.\n"

@@ -146,3 +146,31 @@ def fitted_machine(sim: dict, nominal: ModelParams, fit: dict) -> PlantParams:
     return with_parameters(identification_template(sim, nominal), names,
                            np.array([fit["parameters"][k] for k in names]),
                            int(fit["delay_ticks"]))
+
+
+MECHANICS = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g")
+FRICTION = ("tau_c", "f_c", "eps_omega", "eps_v")
+
+
+def machine_entry(machine: PlantParams, system: int) -> dict:
+    """A machine as an entry of the config's ``systems`` (``PlantParams.from_config``'s
+    inverse)."""
+    m = machine.model
+    return {"id": int(system),
+            "mechanics": {k: float(getattr(m, k)) for k in MECHANICS},
+            "friction": {k: float(getattr(m, k)) for k in FRICTION},
+            "drive": {"k_t": float(m.k_t), "T_lag": float(machine.T_lag),
+                      "delay_ticks": int(machine.delay_ticks)},
+            "play": {"width": float(machine.play), "stiffness": float(machine.k_play),
+                     "damping": float(machine.c_play)},
+            "pid": {"Kp": float(machine.Kp), "Ki": float(machine.Ki), "Kd": float(machine.Kd)},
+            "encoder": {"cpr": int(machine.cpr), "noise_std": float(machine.noise_std)}}
+
+
+def virtual_root_config(config: dict) -> dict:
+    """The config of the virtual validation set: ``config`` with its machines replaced by the
+    held-out virtual machines 1..``evidence/reading/virtual_machines`` of the consistent
+    simulator (``learning.identify.virtual_machine``)."""
+    n = int(config["evidence"]["reading"]["virtual_machines"])
+    systems = [machine_entry(virtual_machine(config, i), i) for i in range(1, n + 1)]
+    return {**config, "systems": systems, "fleet": {**config["fleet"], "machines": None}}

@@ -155,6 +155,16 @@ def check_evidence(config: dict) -> None:
             raise ConfigError(f"config key 'evidence/reading/identification/delay_ticks': "
                               f"[{lo}, {hi}] does not contain the prior's delay of {delay} "
                               f"ticks ({key}/delay_ticks)")
+    virtual_tasks = [int(t) for t in ev["reading"]["virtual_tasks"]]
+    for i, t in enumerate(virtual_tasks):
+        if t > n_tasks:
+            raise ConfigError(f"config key 'evidence/reading/virtual_tasks/{i}': no task {t} "
+                              f"among the {n_tasks} tasks")
+    example = [i + 1 for i, t in enumerate(config["tasks"])
+               if Task.from_dict(t) == Task.from_dict(config["example_task"])]
+    if example and example[0] not in virtual_tasks:
+        raise ConfigError(f"config key 'evidence/reading/virtual_tasks': {virtual_tasks} must "
+                          f"include the example task (task {example[0]})")
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")

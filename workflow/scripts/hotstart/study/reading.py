@@ -142,3 +142,76 @@ def gap_markdown(table: pd.DataFrame, scopes: list[str], reference: str, network
     return ("\n".join(lines) + f"\n\nIterations saved, percent: mean over {unit}s [Student-t "
             f"{level} interval of the mean]; the differences are paired by {unit}, in "
             f"percentage points. {covers}\n")
+
+
+def label_errors(document: dict, reference: dict) -> pd.DataFrame:
+    """Per pair: the rms distance of a start's p and theta_ref from the reference's (the
+    true_model start: the label of the machine itself)."""
+    ref = {(e["system"], e["task"]): e for e in reference["pairs"]}
+    rows = []
+    for e in document["pairs"]:
+        r = ref[(e["system"], e["task"])]
+        rows.append({"system": int(e["system"]), "task": int(e["task"]),
+                     "p_error": float(np.sqrt(np.mean((np.subtract(e["p"], r["p"])) ** 2))),
+                     "theta_error": float(np.sqrt(np.mean(
+                         (np.subtract(e["theta_ref"], r["theta_ref"])) ** 2)))})
+    return pd.DataFrame(rows)
+
+
+def virtual_summary(benchmark: dict, hot: dict[str, dict], predictions: dict[str, dict],
+                    reference: str, network: str, samples: int, seed: int,
+                    level: float) -> pd.DataFrame:
+    """One row per method on the virtual validation set: pooled iterations saved with a
+    bootstrap interval over the virtual machines, its paired difference to ``network`` with
+    one, runs that never converged, and the rms label errors against ``reference``'s start."""
+    from .table1 import iterations
+
+    pairs = sorted(benchmark)
+    machines = sorted({s for s, _ in pairs})
+    rng = np.random.default_rng(int(seed))
+    draws = [rng.choice(machines, size=len(machines)) for _ in range(int(samples))]
+
+    def saving(method: str, chosen) -> float:
+        mine = [p for s in chosen for p in pairs if p[0] == s]
+        it_h = sum(iterations(hot[method][p]) for p in mine)
+        it_b = sum(iterations(benchmark[p]) for p in mine)
+        return 100 * (1 - it_h / it_b)
+
+    lo, hi = 50 * (1 - level), 50 * (1 + level)
+    rows = []
+    for method in hot:
+        errors = label_errors(predictions[method], predictions[reference])
+        boot = np.array([saving(method, d) for d in draws])
+        diff = np.array([saving(method, d) - saving(network, d) for d in draws])
+        rows.append({"method": method, "pairs": len(pairs), "machines": len(machines),
+                     "saved": saving(method, machines),
+                     "saved_low": float(np.percentile(boot, lo)),
+                     "saved_high": float(np.percentile(boot, hi)),
+                     "minus_network": saving(method, machines) - saving(network, machines),
+                     "minus_network_low": float(np.percentile(diff, lo)),
+                     "minus_network_high": float(np.percentile(diff, hi)),
+                     "not_converged": sum(not hot[method][p]["converged"] for p in pairs),
+                     "p_error": float(errors["p_error"].mean()),
+                     "theta_error": float(errors["theta_error"].mean()),
+                     "interval": f"bootstrap over the {len(machines)} virtual machines, "
+                                 f"{level_label(level)}"})
+    return pd.DataFrame(rows)
+
+
+def virtual_markdown(summary: pd.DataFrame, network: str) -> str:
+    """The virtual validation table as Markdown."""
+    lines = ["| start | iterations saved | minus " + network + " | never converged | "
+             "p error [N m] | theta_ref error [rad] |", "|---|---|---|---|---|---|"]
+    for _, r in summary.iterrows():
+        diff = ("" if r["method"] == network else
+                interval_cell(r["minus_network"], r["minus_network_low"], r["minus_network_high"]))
+        lines.append(f"| {r['method']} | "
+                     + interval_cell(r["saved"], r["saved_low"], r["saved_high"])
+                     + f" | {diff} | {int(r['not_converged'])} of {int(r['pairs'])} | "
+                     f"{r['p_error']:.3g} | {r['theta_error']:.3g} |")
+    r = summary.iloc[0]
+    return ("\n".join(lines) + f"\n\nPooled over {int(r['pairs'])} pairs ({int(r['machines'])} "
+            "held-out virtual machines of the consistent simulator, a few tasks each), percent "
+            f"[{r['interval']}]; the difference to {network} is paired by machine. Label "
+            "errors: rms distance of the start's p and theta_ref from true_model's (the "
+            "consistent label of the machine itself), mean over the pairs.\n")
