@@ -20,9 +20,9 @@ from hotstart.learning.identify import (
     identification_prior,
     identification_template,
     truth,
-    virtual_machine,
 )
 from hotstart.learning.simulator import draw_machine
+from hotstart.learning.virtual import virtual_machine
 from hotstart.study.config import ConfigError, validate
 from hotstart.study.reading import (
     gap_markdown,
@@ -234,7 +234,7 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
 
 
 def test_virtual_machines_are_a_valid_root_config(config):
-    from hotstart.learning.identify import machine_entry, virtual_root_config
+    from hotstart.learning.virtual import machine_entry, virtual_root_config
 
     machine = PlantParams.from_config(config["systems"][2])
     assert PlantParams.from_config(machine_entry(machine, 3)) == machine

@@ -14,7 +14,8 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.base.closure import module_closure, module_path  # noqa: E402
-from hotstart.learning.identify import fit_structures, virtual_root_config  # noqa: E402
+from hotstart.learning.identify import fit_structures  # noqa: E402
+from hotstart.learning.virtual import virtual_root_config  # noqa: E402
 from hotstart.learning.simulator import (  # noqa: E402
     burner_method,
     method_fidelity,

@@ -84,7 +84,7 @@ rule identification_summary:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("study.reading", "base.runtime"),
+        code=library("study.reading", "learning.identify", "base.runtime"),
         machines=identification_truths,
         virtual_root=VIRTUAL_ROOT,
     script:

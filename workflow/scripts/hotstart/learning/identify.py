@@ -4,8 +4,8 @@ What the consistent simulator draws (mechanics and k_t about P-hat, Coulomb fric
 play; ``simulator.identification_prior``) is fitted to the machine's burner run by
 ``control.identification.identify`` on the rigs' known closed loop (the PID, the play contact,
 the burner run's inputs), the delay by trying each integer of a range. No fleet data: a
-machine's burner run alone. The held-out virtual machines, on which the fit meets a known truth,
-are drawn as the consistent simulator draws its own, from streams of their own.
+machine's burner run alone. The held-out virtual machines on which the fit meets a known truth
+are ``virtual``'s.
 """
 
 from __future__ import annotations
@@ -22,12 +22,10 @@ from ..control.identification import (
     with_parameters,
 )
 from ..control.model import ModelParams
-from ..control.plant import Plant, PlantParams, Structure
+from ..control.plant import PlantParams, Structure
 from ..control.tasks import Task, tau_from_p
-from .burner import burner_run
-from .simulator import PERTURBED, draw_machine, plant_substeps, priors, virtual_plant
-
-VIRTUAL_STREAM = 2  # machine i of the held-out virtual machines: SeedSequence([seed, i, 2])
+from .simulator import PERTURBED, priors
+from .virtual import config_plant
 
 
 def identification_prior(sim: dict, nominal: ModelParams, tick: float, substeps: int,
@@ -74,17 +72,6 @@ def fit_structures(config: dict) -> list[Structure]:
     return [Structure(d, substeps, True, True, False) for d in range(int(lo), int(hi) + 1)]
 
 
-def config_plant(config: dict, machine: PlantParams, rollouts: dict[str, str]) -> Plant:
-    """A virtual machine's closed loop as the config simulates it, with its compiled rollout
-    from ``rollouts`` (by structure key) where there is one."""
-    sim = config["simulation"]
-    steps = plant_substeps(machine, int(sim["substeps_per_tick"]))
-    nominal = config["model"]
-    return Plant(machine, int(config["N"]), float(config["dt"]), int(sim["ticks_per_sample"]),
-                 steps, sim["reference_hold"], (float(nominal["l1"]), float(nominal["l2"])),
-                 rollouts.get(Structure.of(machine, steps).key))
-
-
 def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray, np.ndarray],
                    rollouts: dict[str, str] | None = None) -> Identified:
     """The consistent simulator's parameters of the machine whose burner run is ``measured``.
@@ -115,25 +102,6 @@ def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray
                     int(settings["max_evaluations"]))
 
 
-def virtual_machine(config: dict, index: int) -> PlantParams:
-    """Held-out virtual machine ``index`` of the consistent simulator (its own stream)."""
-    sim = {**config["simulator"], "fidelity": "consistent"}
-    rng = np.random.default_rng(np.random.SeedSequence([int(sim["seed"]), int(index),
-                                                        VIRTUAL_STREAM]))
-    nominal = ModelParams.from_dict(config["model"])
-    model = draw_machine(sim, nominal, rng)
-    tps = int(config["simulation"]["ticks_per_sample"])
-    return virtual_plant(sim, model, rng, float(config["dt"]) / tps,
-                         int(config["simulation"]["substeps_per_tick"]))
-
-
-def virtual_burner_run(config: dict, machine: PlantParams, default: tuple[np.ndarray, np.ndarray],
-                       rollouts: dict[str, str] | None = None) -> np.ndarray:
-    """The burner run of a virtual machine, as the simulated set simulates its own."""
-    reference = Task.from_dict(config["example_task"])
-    return burner_run(config_plant(config, machine, rollouts or {}), *default, reference)
-
-
 def truth(machine: PlantParams, names: tuple[str, ...]) -> dict[str, float]:
     """The named parameters of a machine (ModelParams fields, T_lag, play) and its delay."""
     values = {**dataclasses.asdict(machine.model), "T_lag": machine.T_lag, "play": machine.play}
@@ -146,31 +114,3 @@ def fitted_machine(sim: dict, nominal: ModelParams, fit: dict) -> PlantParams:
     return with_parameters(identification_template(sim, nominal), names,
                            np.array([fit["parameters"][k] for k in names]),
                            int(fit["delay_ticks"]))
-
-
-MECHANICS = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g")
-FRICTION = ("tau_c", "f_c", "eps_omega", "eps_v")
-
-
-def machine_entry(machine: PlantParams, system: int) -> dict:
-    """A machine as an entry of the config's ``systems`` (``PlantParams.from_config``'s
-    inverse)."""
-    m = machine.model
-    return {"id": int(system),
-            "mechanics": {k: float(getattr(m, k)) for k in MECHANICS},
-            "friction": {k: float(getattr(m, k)) for k in FRICTION},
-            "drive": {"k_t": float(m.k_t), "T_lag": float(machine.T_lag),
-                      "delay_ticks": int(machine.delay_ticks)},
-            "play": {"width": float(machine.play), "stiffness": float(machine.k_play),
-                     "damping": float(machine.c_play)},
-            "pid": {"Kp": float(machine.Kp), "Ki": float(machine.Ki), "Kd": float(machine.Kd)},
-            "encoder": {"cpr": int(machine.cpr), "noise_std": float(machine.noise_std)}}
-
-
-def virtual_root_config(config: dict) -> dict:
-    """The config of the virtual validation set: ``config`` with its machines replaced by the
-    held-out virtual machines 1..``evidence/reading/virtual_machines`` of the consistent
-    simulator (``learning.identify.virtual_machine``)."""
-    n = int(config["evidence"]["reading"]["virtual_machines"])
-    systems = [machine_entry(virtual_machine(config, i), i) for i in range(1, n + 1)]
-    return {**config, "systems": systems, "fleet": {**config["fleet"], "machines": None}}

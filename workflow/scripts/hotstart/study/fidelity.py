@@ -27,8 +27,8 @@ from ..control.model import ModelParams
 from ..control.ocp import ControlStep, CorrectionStep
 from ..control.plant import Plant
 from ..control.tasks import Task
-from ..learning.identify import config_plant
 from ..learning.simulator import draw_machine, draw_task, virtual_plant
+from ..learning.virtual import config_plant
 from .pairs import converged_at
 
 
