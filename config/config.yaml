@@ -374,3 +374,16 @@ evidence:
     # the simulated set ([seed, i]) nor the label check ([seed, i, 1]) uses.
     virtual_machines: 24
     virtual_tasks: [1, 11, 24]
+    # Variants of the consistent network measured on the virtual validation set, each trained on
+    # the default split as today's: a simulated set of each size in `samples` (its first 1000
+    # samples are the default set's) and an ensemble of `ensemble` network seeds (network/seed +
+    # 0..ensemble-1; the start is the mean of their p and theta_ref). How one is chosen, written
+    # before any variant's result existed: a variant enters the evidence (Table I over splits
+    # and fleets) when the lower end of the bootstrap interval of its paired difference to
+    # today's network on the virtual validation set (iterations saved, pooled) is above 0; of
+    # several, all. `chosen`: the variants so chosen (method names), copied from
+    # results/evidence/reading/virtual_validation.md.
+    variants: {samples: [3000, 10000], ensemble: 5}
+    # The pick (virtual_validation.md, paired difference to today's network [bootstrap 95%]):
+    # 3000 samples 21 [18, 25], 10000 samples 23 [20, 27], the ensemble of 5 seeds 2 [0.3, 4].
+    chosen: [burner_consistent_n3000, burner_consistent_n10000, burner_consistent_ensemble5]

@@ -30,4 +30,5 @@ evidence:
   fleets: {seeds: [101, 102]}
   calibration: {fleet_seeds: [101, 102]}
   difficulty: {levels: [base, all_x1.3], fleet_seeds: [101]}
-  reading: {virtual_machines: 3, virtual_tasks: [1, 2]}
+  reading: {virtual_machines: 3, virtual_tasks: [1, 2], variants: {samples: [80], ensemble: 2},
+            chosen: []}

@@ -224,7 +224,14 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
     # default split's networks
     virtual = "results/evidence/reading/virtual"
     assert plan.count(f"output: {virtual}/benchmark/sys") == 6
-    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 5
+    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 7  # and the 2 network variants
+    # the variants: a simulated set of 80 samples in 4 shards of the default set's 20, the
+    # ensemble's second member; both from the default split, none at the virtual root
+    assert "output: results/simulated/consistent_n80/shard3.npz" in plan
+    assert "output: results/simulated/consistent_n80/shard4.npz" not in plan
+    assert "output: results/models/network_consistent_n80.pt" in plan
+    assert "output: results/models/network_consistent_seed1.pt" in plan
+    assert f"output: {virtual}/predictions/burner_consistent_ensemble2.json" in plan
     assert f"{virtual}/models" not in plan and f"{virtual}/simulated" not in plan
     assert f"output: {virtual}/burner/sys3.csv" in plan
     # every delay of the range has its fit's rollout and its drive solver
@@ -254,6 +261,35 @@ def test_virtual_tasks_are_tasks_with_the_example_among_them(config_copy, tasks,
     config_copy["evidence"]["reading"]["virtual_tasks"] = tasks
     with pytest.raises(ConfigError, match=message):
         validate(config_copy, SCHEMA)
+
+
+@pytest.mark.parametrize(
+    ("mutate", "key"),
+    [
+        (lambda r: r["variants"].update(ensemble=0), "'evidence/reading/variants/ensemble'"),
+        (lambda r: r["variants"].update(samples=[3100]), "'evidence/reading/variants/samples/0'"),
+        (lambda r: r["variants"].update(samples=[500]), "'evidence/reading/variants/samples/0'"),
+        (lambda r: r.update(chosen=["burner_consistent_n5000"]), "'evidence/reading/chosen/0'"),
+    ],
+)
+def test_bad_variants_are_refused_naming_the_key(config_copy, mutate, key):
+    mutate(config_copy["evidence"]["reading"])
+    with pytest.raises(ConfigError, match=key):
+        validate(config_copy, SCHEMA)
+
+
+def test_the_ensemble_start_is_its_members_mean():
+    from hotstart.study.reading import ensemble_document
+
+    def doc(v: float) -> dict:
+        return {"pairs": [{"system": 1, "task": 2, "p": [v, 2 * v], "theta_ref": [v]}]}
+
+    out = ensemble_document([doc(1.0), doc(3.0)], "burner_consistent_ensemble2")
+    assert out["pairs"][0]["p"] == [2.0, 4.0] and out["pairs"][0]["theta_ref"] == [2.0]
+    assert out["members"] == 2 and out["method"] == "burner_consistent_ensemble2"
+    other = {"pairs": [{"system": 1, "task": 3, "p": [0.0, 0.0], "theta_ref": [0.0]}]}
+    with pytest.raises(ValueError, match="same pairs"):
+        ensemble_document([doc(1.0), other], "x")
 
 
 def test_virtual_summary_by_hand():

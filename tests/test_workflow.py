@@ -186,10 +186,10 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
     # 10 methods of Table I over splits on the hard study, 9 on each fleet
-    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 4,  # 4 on the virtual set
+    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5,  # 5 on the virtual set
     # 6 priors, each fleet's two fidelities, the hard study's three
-    "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD,
-    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD,
+    "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4,  # + 80 samples
+    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS,
     "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS + HARD_FLEETS) + 6,
     "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS) + 3,
@@ -212,6 +212,8 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "identify": 3 * (1 + FLEETS) + 3, "predict_identified": 1 + FLEETS + 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1,
+    # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)
+    "train_network_member": 1, "predict_ensemble": 1,
 }
 
 
@@ -227,11 +229,11 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
     # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs;
-    # identified on the 10 pairs validated in some split and on each fleet's 8; 5 starts on
+    # identified on the 10 pairs validated in some split and on each fleet's 8; 7 starts on
     # the virtual validation set's 6 pairs.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
-                                      + 5 * 6)
+                                      + 7 * 6)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

@@ -278,13 +278,13 @@ wildcard_constraints:
     structure=r"d\d+_k\d+_[a-z_]+",
     substeps=r"\d+",
     shard=r"\d+",
-    method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
+    method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     root=r"results(/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
-    fidelity=r"approximate|plant|consistent(-[a-z0-9_]+)?",
+    fidelity=r"approximate|plant|consistent(-[a-z0-9_]+|_n\d+)?",
     lam=r"[0-9.]+",
 
 
@@ -419,8 +419,15 @@ PRIORS = config["evidence"]["priors"]  # the prior-shift sweep's fidelities cons
 
 
 def fidelity_simulator(fidelity, root="results"):
-    """The simulator section of a fidelity (with its priors, for consistent-{name})."""
-    return with_prior(root_config(root)["simulator"], fidelity, PRIORS)
+    """The simulator section of a fidelity (with its priors, for consistent-{name};
+    consistent_n{samples}: the consistent simulator's set of that size, in shards of the
+    default set's size, whose first ones are the default set's samples)."""
+    m = re.fullmatch(r"consistent_n(\d+)", fidelity)
+    if m is None:
+        return with_prior(root_config(root)["simulator"], fidelity, PRIORS)
+    sim = with_prior(root_config(root)["simulator"], "consistent", PRIORS)
+    per_shard = int(sim["samples"]) // int(sim["shards"])
+    return {**sim, "samples": int(m[1]), "shards": int(m[1]) // per_shard}
 
 
 def simulator_config(wildcards):
@@ -436,7 +443,8 @@ def simulator_config(wildcards):
 def simulated_shards(wildcards):
     """All shards of the simulated set of a fidelity (of the job's study root)."""
     root = wildcard_root(wildcards)
-    return [f"{root}/simulated/{wildcards.fidelity}/shard{k}.npz" for k in SHARDS]
+    shards = int(fidelity_simulator(wildcards.fidelity, root)["shards"])
+    return [f"{root}/simulated/{wildcards.fidelity}/shard{k}.npz" for k in range(shards)]
 
 
 def root_network(wildcards):

@@ -10,7 +10,7 @@ rule predict:
     benchmark:
         "{study}/benchmarks/predict/{method}.tsv"
     wildcard_constraints:
-        method=r"direct|burner(_[a-z_]+(-[a-z0-9_]+)?)?|mean|copy|oracle|segment[0-9.]+|transfer"
+        method=r"direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|mean|copy|oracle|segment[0-9.]+|transfer"
         + r"|drive_model(-[a-z0-9_]+)?|true_model",
     priority: STAGE_PRIORITY["predictions"]
     conda:

@@ -3,6 +3,9 @@
 # check on virtual machines, its Table I rows), evidence_reading (everything of it).
 
 
+ruleorder: predict_ensemble > predict
+
+
 rule identify:
     """Fit the consistent simulator's parameters to one machine's burner run (``identified``)."""
     input:
@@ -27,6 +30,77 @@ rule identify:
         config=identification_config,
     script:
         "../scripts/identify.py"
+
+
+rule train_network_member:
+    """A member of the network ensemble: the consistent network with network/seed + member."""
+    input:
+        unpack(root_dataset),
+        simulated=member_shards,
+        burner=root_burner_runs,
+    output:
+        model="{study}/models/network_consistent_seed{member}.pt",
+        curves="{study}/models/network_loss_consistent_seed{member}.csv",
+        metrics="{study}/models/network_consistent_seed{member}.json",
+    log:
+        "{study}/logs/train_network_consistent_seed{member}.log",
+    benchmark:
+        "{study}/benchmarks/train_network_consistent_seed{member}.tsv"
+    wildcard_constraints:
+        member=r"[1-9]\d*",
+    priority: STAGE_PRIORITY["models"]
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    params:
+        code=library(
+            "learning.network", "learning.burner_data", "learning.training", "base.runtime"
+        ),
+        split=study_params,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+        network=member_network,
+        N=config["N"],
+    script:
+        "../scripts/train_network.py"
+
+
+rule predict_ensemble:
+    """The ensemble's start: the mean p and theta_ref of its networks, for a study's pairs."""
+    input:
+        models=ensemble_models,
+        burner=root_burner_runs,
+    output:
+        "{study}/predictions/burner_consistent_ensemble{size}.json",
+    log:
+        "{study}/logs/predict/burner_consistent_ensemble{size}.log",
+    benchmark:
+        "{study}/benchmarks/predict/burner_consistent_ensemble{size}.tsv"
+    wildcard_constraints:
+        size=str(ENSEMBLE),
+    priority: STAGE_PRIORITY["predictions"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library(
+            "study.predict",
+            "study.reading",
+            "learning.network",
+            "learning.burner_data",
+            "base.runtime",
+        ),
+        pairs=ensemble_pairs,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+    script:
+        "../scripts/predict_ensemble.py"
 
 
 rule predict_identified:

@@ -3,31 +3,37 @@
 IDENTIFICATION_ROLLOUTS = [rollout(s) for s in fit_structures(config)]  # every delay tried
 IDENTIFICATION_DELAYS = [s.delay_ticks for s in fit_structures(config)]
 READING_ROOTS = ["results", *[fleet_root(s) for s in FLEET_SEEDS]]
+VARIANTS = EVIDENCE["reading"]["variants"]
+ENSEMBLE = int(VARIANTS["ensemble"])
+VARIANT_METHODS = [  # the network variants, by size of the simulated set, then the ensemble
+    *[f"burner_consistent_n{int(n)}" for n in VARIANTS["samples"]],
+    f"burner_consistent_ensemble{ENSEMBLE}",
+]
 # The starts run on the virtual validation set (the default split's networks), and the label
 # they are measured against.
 VIRTUAL_METHODS = [
     "true_model",
     "identified",
     burner_method("consistent", FIDELITY),
+    *VARIANT_METHODS,
     "burner_sim_only",
     "drive_model",
 ]
-# The starts of the gap table (as rule predict names them, then as Table I's rows label them).
+# The starts of the gap table (named as the predictions name them, then as Table I labels them):
+# the references, identified, today's consistent network and the variants the virtual
+# validation chose (evidence/reading/chosen), the network of the simulated set alone, drive_model.
 READING_METHODS = [
     "true_model",
     "oracle",
     "identified",
     burner_method("consistent", FIDELITY),
+    *EVIDENCE["reading"]["chosen"],
     "burner_sim_only",
     "drive_model",
 ]
 GAP_LABELS = [
-    "true_model",
-    "oracle",
-    "identified",
-    "burner/consistent",
-    "burner/consistent_sim_only",
-    "drive_model",
+    f"burner/{method_fidelity(m, FIDELITY)}" if m.startswith("burner") else m
+    for m in READING_METHODS
 ]
 
 
@@ -39,6 +45,31 @@ def identified_pairs(wildcards):
     return [[s, t] for s in root_systems(wildcards.root) for t in task_numbers(config)]
 
 
+def member_network(wildcards):
+    """The network settings of ensemble member k: the study root's, its seed + k."""
+    net = root_network(wildcards)
+    return {**net, "seed": int(net["seed"]) + int(wildcards.member)}
+
+
+def member_shards(wildcards):
+    """The consistent simulated set of an ensemble member's study root (today's network's)."""
+    return [f"{wildcard_root(wildcards)}/simulated/consistent/shard{k}.npz" for k in SHARDS]
+
+
+def ensemble_pairs(wildcards):
+    """The pairs of the ensemble's start: the study's validation pairs."""
+    return [list(p) for p in validation(wildcards.study)]
+
+
+def ensemble_models(wildcards):
+    """The ensemble's networks: today's consistent network and members 1..ENSEMBLE-1."""
+    study = network_root(wildcards.study)
+    return [
+        f"{study}/models/network_consistent.pt",
+        *[f"{study}/models/network_consistent_seed{k}.pt" for k in range(1, ENSEMBLE)],
+    ]
+
+
 def identification_config(wildcards):
     """The config parts a fit depends on: the burner run's, the consistent simulator's priors
     (of the job's study root; the virtual machines are the config's own) and the fit's."""
@@ -48,7 +79,7 @@ def identification_config(wildcards):
         **{k: cfg[k] for k in ("N", "dt", "model", "simulation", "example_task")},
         "ilc": {"model_substeps": cfg["ilc"]["model_substeps"]},
         "simulator": fidelity_simulator("consistent", root),
-        "evidence": {"reading": EVIDENCE["reading"]},
+        "evidence": {"reading": {"identification": EVIDENCE["reading"]["identification"]}},
     }
 
 

@@ -488,7 +488,7 @@ properties:
       reading:
         type: object
         additionalProperties: false
-        required: [identification, virtual_machines, virtual_tasks]
+        required: [identification, virtual_machines, virtual_tasks, variants, chosen]
         description: "reading a machine from its burner run (evidence_reading)"
         properties:
           identification:
@@ -520,3 +520,22 @@ properties:
             minItems: 1
             uniqueItems: true
             description: "task numbers the virtual machines do; the example task's among them"
+          variants:
+            type: object
+            additionalProperties: false
+            required: [samples, ensemble]
+            properties:
+              samples:
+                type: array
+                items: {type: integer, minimum: 1}
+                uniqueItems: true
+                description: "sizes of the larger simulated sets (whole shards, above simulator/samples)"
+              ensemble:
+                type: integer
+                minimum: 1
+                description: "network seeds of the ensemble"
+          chosen:
+            type: array
+            items: {type: string, pattern: "^burner_consistent_(n[0-9]+|ensemble[0-9]+)$"}
+            uniqueItems: true
+            description: "the variants the virtual validation chose for the evidence"

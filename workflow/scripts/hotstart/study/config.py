@@ -165,6 +165,19 @@ def check_evidence(config: dict) -> None:
     if example and example[0] not in virtual_tasks:
         raise ConfigError(f"config key 'evidence/reading/virtual_tasks': {virtual_tasks} must "
                           f"include the example task (task {example[0]})")
+    sim = config["simulator"]
+    per_shard = int(sim["samples"]) // int(sim["shards"])
+    for i, n in enumerate(ev["reading"]["variants"]["samples"]):
+        if int(n) <= int(sim["samples"]) or int(n) % per_shard:
+            raise ConfigError(f"config key 'evidence/reading/variants/samples/{i}': {n} samples "
+                              f"must be more than simulator/samples ({sim['samples']}) and whole "
+                              f"shards of {per_shard}")
+    variants = {f"burner_consistent_n{int(n)}" for n in ev["reading"]["variants"]["samples"]}
+    variants.add(f"burner_consistent_ensemble{int(ev['reading']['variants']['ensemble'])}")
+    for i, name in enumerate(ev["reading"]["chosen"]):
+        if name not in variants:
+            raise ConfigError(f"config key 'evidence/reading/chosen/{i}': {name!r} is not a "
+                              f"variant of evidence/reading/variants ({sorted(variants)})")
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")

@@ -215,3 +215,20 @@ def virtual_markdown(summary: pd.DataFrame, network: str) -> str:
             f"[{r['interval']}]; the difference to {network} is paired by machine. Label "
             "errors: rms distance of the start's p and theta_ref from true_model's (the "
             "consistent label of the machine itself), mean over the pairs.\n")
+
+
+def ensemble_document(members: list[dict], method: str) -> dict:
+    """The ensemble's predictions: per pair the mean p and theta_ref of its members' documents
+    (``predict.predict_burner``'s, the same pairs in the same order)."""
+    first = members[0]["pairs"]
+    for doc in members[1:]:
+        if [(e["system"], e["task"]) for e in doc["pairs"]] != [(e["system"], e["task"])
+                                                               for e in first]:
+            raise ValueError("ensemble: the members' predictions are not of the same pairs")
+    pairs = []
+    for i, entry in enumerate(first):
+        p = np.mean([doc["pairs"][i]["p"] for doc in members], axis=0)
+        theta = np.mean([doc["pairs"][i]["theta_ref"] for doc in members], axis=0)
+        pairs.append({"system": int(entry["system"]), "task": int(entry["task"]),
+                      "p": [float(v) for v in p], "theta_ref": [float(v) for v in theta]})
+    return {"method": method, "members": len(members), "pairs": pairs}
