@@ -1,7 +1,7 @@
 """The ``identified`` start's reading of a machine: its burner run fitted by identification.
 
 What the consistent simulator draws (mechanics and k_t about P-hat, Coulomb friction, drive lag,
-play; ``simulator.identification_prior``) is fitted to the machine's burner run by
+play; ``identification_prior``) is fitted to the machine's burner run by
 ``control.identification.identify`` on the rigs' known closed loop (the PID, the play contact,
 the burner run's inputs), the delay by trying each integer of a range. No fleet data: a
 machine's burner run alone. The held-out virtual machines on which the fit meets a known truth
