@@ -377,7 +377,11 @@ evidence:
     # Variants of the consistent network measured on the virtual validation set, each trained on
     # the default split as today's: a simulated set of each size in `samples` (its first 1000
     # samples are the default set's) and an ensemble of `ensemble` network seeds (network/seed +
-    # 0..ensemble-1; the start is the mean of their p and theta_ref). How one is chosen, written
+    # 0..ensemble-1; the start is the mean of their p and theta_ref); beside them always the
+    # physics head, param_network: a network trained on the simulated set to read a machine's
+    # parameters from its burner run, whose start is the consistent labels' control step on the
+    # machine so read (learning/param_network.py; the two-legged network's training settings,
+    # its burner leg's width as hidden layers). How one is chosen, written
     # before any variant's result existed: a variant enters the evidence (Table I over splits
     # and fleets) when the lower end of the bootstrap interval of its paired difference to
     # today's network on the virtual validation set (iterations saved, pooled) is above 0; of
@@ -387,3 +391,16 @@ evidence:
     # The pick (virtual_validation.md, paired difference to today's network [bootstrap 95%]):
     # 3000 samples 21 [18, 25], 10000 samples 23 [20, 27], the ensemble of 5 seeds 2 [0.3, 4].
     chosen: [burner_consistent_n3000, burner_consistent_n10000, burner_consistent_ensemble5]
+    # The fleet's data, given a fair chance (evidence_fleet_data): the consistent network at each
+    # weight of the real pairs in `real_weights` (relative to a simulated sample; 0 is the network
+    # of the simulated set alone, burner_sim_only; network/real_weight is today's network), and
+    # the network of the simulated set alone fine-tuned on the real pairs: full-batch Adam at
+    # `learning_rate`, the number of epochs (0 to `max_epochs`) chosen by leaving one training
+    # system out, on the training pairs alone (learning/fine_tune.py). At the default prior on
+    # the default split, over splits and over fleets (the gap tables); at each prior of `priors`
+    # (names of evidence/priors: the two that cost today's network most) on the default split,
+    # beside identified and drive_model under the same prior. Written before any of their results.
+    fleet_data:
+      real_weights: [0, 10, 100]
+      fine_tune: {max_epochs: 300, learning_rate: 1.0e-4}
+      priors: [lag2, delay1]

@@ -216,15 +216,17 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
     from test_workflow import job_counts
 
     counts = job_counts(plan)
-    # the study's 3 machines, each of the 2 smoke fleets' 3 and the smoke's 3 virtual machines
-    assert counts["identify"] == 3 * 3 + 3
-    assert counts["predict_identified"] == 3 + 1 and counts["gap_table"] == 2
+    # the study's 3 machines, each of the 2 smoke fleets' 3 and the smoke's 3 virtual machines;
+    # the study's 3 under each of the fleet-data's 2 priors
+    assert counts["identify"] == 3 * 3 + 3 + 2 * 3
+    assert counts["predict_identified"] == 3 + 1 + 2 and counts["gap_table"] == 2
     assert "results/evidence/fleets/fleet101/identified/sys1.json" in plan
     # the virtual machines: benchmark and 5 starts on their 3 x 2 validation pairs, from the
     # default split's networks
     virtual = "results/evidence/reading/virtual"
     assert plan.count(f"output: {virtual}/benchmark/sys") == 6
-    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 7  # and the 2 network variants
+    # and the 2 network variants and the 2 physics-aware ones
+    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 9
     # the variants: a simulated set of 80 samples in 4 shards of the default set's 20, the
     # ensemble's second member; both from the default split, none at the virtual root
     assert "output: results/simulated/consistent_n80/shard3.npz" in plan

@@ -186,11 +186,14 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
     # 10 methods of Table I over splits on the hard study, 9 on each fleet
-    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5,  # 5 on the virtual set
+    # 5 on the virtual set; the fleet's data: 2 starts per split and fleet, 3 per prior
+    # and the consistent network of each fraction study
+    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4,
     # 6 priors, each fleet's two fidelities, the hard study's three
     "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4,  # + 80 samples
-    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1,
-    "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS,
+    # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
+    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4,
+    "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
     "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS + HARD_FLEETS) + 6,
     "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS) + 3,
     "benchmark_dataset": 1 + FLEETS + SETTINGS + HARD_FLEETS, "fleet": SETTINGS,
@@ -209,11 +212,20 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # the reading evidence: a fit per machine of the study, of each fleet and of the 3 virtual
     # machines (their root), the gap tables' studies (the splits' and the fleets'), the virtual
     # validation set's 3 burner runs and benchmark runs of its 3 x 2 pairs
-    "identify": 3 * (1 + FLEETS) + 3, "predict_identified": 1 + FLEETS + 1,
+    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2, "predict_identified": 1 + FLEETS + 1 + 2,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1,
     # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)
     "train_network_member": 1, "predict_ensemble": 1,
+    # the fleet's data: the network at weight 100 and fine-tuned in each split and fleet, and
+    # under each of the 2 priors of fleet_data/priors on the default split (also identified
+    # under them, on the study's 3 machines); weight 0 and today's 10 are networks already
+    "train_network_weighted": 2 + FLEETS + 2, "fine_tune_network": 2 + FLEETS + 2,
+    "fleet_data": 1, "consistent_fraction": 1,
+    # the physics-aware variants on the virtual validation set (the default split's; not chosen
+    # in smoke): the physics head, the informed network with a fit of each simulated machine
+    "train_param_network": 1, "predict_param_network": 1, "identify_simulated": 2,
+    "train_network_informed": 1, "predict_informed": 1, "fig_gap": 1,
 }
 
 
@@ -229,11 +241,14 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
     # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs;
-    # identified on the 10 pairs validated in some split and on each fleet's 8; 7 starts on
-    # the virtual validation set's 6 pairs.
+    # identified on the 10 pairs validated in some split and on each fleet's 8; 9 starts on
+    # the virtual validation set's 6 pairs; the fleet's data: weight 100 and fine-tuned on
+    # each split's and fleet's 8, and under each of 2 priors 4 starts (weights 0 and 100,
+    # fine-tuned, identified) on the default split's 8; the consistent network on the fraction
+    # studies' (2 splits x (10 + 6)), and burner_sim_only then on all 12 pairs.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
-                                      + 7 * 6)
+                                      + 9 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

@@ -131,19 +131,20 @@ rule learning_curve:
 
 
 rule train_network_sim_only:
-    """The consistent network on the simulated set alone (evidence: what the 14 real pairs add)."""
+    """The network of a simulated set alone (evidence: what the 14 real pairs add; for the
+    consistent simulator ``burner_sim_only``)."""
     input:
         unpack(root_dataset),
-        simulated=sim_only_shards,
+        simulated=simulated_shards,
         burner=root_burner_runs,
     output:
-        model="{root}/models/network_consistent_sim_only.pt",
-        curves="{root}/models/network_loss_consistent_sim_only.csv",
-        metrics="{root}/models/network_consistent_sim_only.json",
+        model="{root}/models/network_{fidelity}_sim_only.pt",
+        curves="{root}/models/network_loss_{fidelity}_sim_only.csv",
+        metrics="{root}/models/network_{fidelity}_sim_only.json",
     log:
-        "{root}/logs/train_network_consistent_sim_only.log",
+        "{root}/logs/train_network_{fidelity}_sim_only.log",
     benchmark:
-        "{root}/benchmarks/train_network_consistent_sim_only.tsv"
+        "{root}/benchmarks/train_network_{fidelity}_sim_only.tsv"
     priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV

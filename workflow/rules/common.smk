@@ -184,6 +184,10 @@ def fleet_config(seed, base=None):
         "fraction_splits": 1,
         "fidelities": [f for f in EVIDENCE["fidelities"] if f != "plant"],
         "priors": {},
+        "reading": {  # the prior-shift sweep is the config's own: no prior to try the fleet's data under
+            **EVIDENCE["reading"],
+            "fleet_data": {**EVIDENCE["reading"]["fleet_data"], "priors": []},
+        },
     }
     return {
         **base,
@@ -279,12 +283,18 @@ wildcard_constraints:
     substeps=r"\d+",
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
-    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified",
+    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified(-[a-z0-9_]+)?"
+    + r"|param_network",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     root=r"results(/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
-    fidelity=r"approximate|plant|consistent(-[a-z0-9_]+|_n\d+)?",
+    # the prior-shift sweep's names spelled out: a name does not swallow a suffix such as _w100
+    fidelity=r"approximate|plant|consistent(_n\d+"
+    + "".join(f"|-{re.escape(name)}" for name in config["evidence"]["priors"])
+    + ")?",
+    weight=r"\d+",
+    fit=r"identified(-[a-z0-9_]+)?",
     lam=r"[0-9.]+",
 
 
@@ -457,11 +467,6 @@ def sim_only_network(wildcards):
     return {**root_network(wildcards), "real_weight": 0.0}
 
 
-def sim_only_shards(wildcards):
-    """The consistent simulated set of a study root (the network of the simulated set alone)."""
-    return [f"{wildcards.root}/simulated/consistent/shard{k}.npz" for k in SHARDS]
-
-
 def label_solver(wildcards):
     """The compiled NLP of the simulated set's labels at a fidelity (of the job's study
     root)."""
@@ -533,12 +538,18 @@ LEVEL_METHODS = [
 
 def is_shared(method):
     """Methods whose starts need no split: one run per pair, shared by every study."""
-    return method in ("oracle", "true_model", "identified", "burner_sim_only") or method.startswith(
-        "drive_model"
+    return (
+        method in ("oracle", "true_model", "param_network")
+        or method.startswith(("drive_model", "identified"))
+        or method.endswith("_sim_only")
     )
 
 
-FRACTION_METHODS = ["direct", "burner"]
+# the paper's two approaches, and the consistent network beside the simulated set's alone
+# (docs/evidence.md, "Reading the machine": does it gain from more real pairs?)
+FRACTION_METHODS = list(
+    dict.fromkeys(["direct", "burner", burner_method("consistent", FIDELITY), "burner_sim_only"])
+)
 SEGMENTS = [f"segment{lam:g}" for lam in EVIDENCE["precision_lams"] if lam > 0]
 # Which part of a start costs iterations: each method beside its hybrids (diagnosis.py).
 HYBRID_METHODS = [
@@ -819,6 +830,9 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/gap_splits.md",
     "results/evidence/reading/gap_fleets.md",
     "results/evidence/reading/virtual_validation.md",
+    "results/evidence/reading/fleet_data.md",
+    "results/evidence/reading/consistent_fraction.md",
+    "results/evidence/reading/gap.png",
 ]
 
 

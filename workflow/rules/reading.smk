@@ -4,20 +4,22 @@
 
 
 ruleorder: predict_ensemble > predict
+ruleorder: predict_informed > predict
 
 
 rule identify:
-    """Fit the consistent simulator's parameters to one machine's burner run (``identified``)."""
+    """Fit the consistent simulator's parameters to one machine's burner run (``identified``;
+    ``identified-{prior}`` under a prior of the sweep)."""
     input:
         burner="{root}/burner/sys{system}.csv",
         control=ILC_SOLVERS["control"],
         rollouts=IDENTIFICATION_ROLLOUTS,
     output:
-        "{root}/identified/sys{system}.json",
+        "{root}/{fit}/sys{system}.json",
     log:
-        "{root}/logs/identify/sys{system}.log",
+        "{root}/logs/identify/{fit}_sys{system}.log",
     benchmark:
-        "{root}/benchmarks/identify/sys{system}.tsv"
+        "{root}/benchmarks/identify/{fit}_sys{system}.tsv"
     priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
@@ -109,14 +111,14 @@ rule predict_identified:
     input:
         drive=[drive_solver(d) for d in IDENTIFICATION_DELAYS],
         fits=lambda wildcards: [
-            f"{wildcards.root}/identified/sys{s}.json" for s in root_systems(wildcards.root)
+            f"{wildcards.root}/{wildcards.fit}/sys{s}.json" for s in root_systems(wildcards.root)
         ],
     output:
-        "{root}/predictions/identified.json",
+        "{root}/predictions/{fit}.json",
     log:
-        "{root}/logs/predict/identified.log",
+        "{root}/logs/predict/{fit}.log",
     benchmark:
-        "{root}/benchmarks/predict/identified.tsv"
+        "{root}/benchmarks/predict/{fit}.tsv"
     priority: STAGE_PRIORITY["predictions"]
     conda:
         STUDY_ENV
@@ -132,6 +134,329 @@ rule predict_identified:
         config=identification_config,
     script:
         "../scripts/predict_identified.py"
+
+
+rule train_network_weighted:
+    """The network of a simulated set with the study's real pairs at another weight."""
+    input:
+        unpack(root_dataset),
+        simulated=simulated_shards,
+        burner=root_burner_runs,
+    output:
+        model="{study}/models/network_{fidelity}_w{weight}.pt",
+        curves="{study}/models/network_loss_{fidelity}_w{weight}.csv",
+        metrics="{study}/models/network_{fidelity}_w{weight}.json",
+    log:
+        "{study}/logs/train_network_{fidelity}_w{weight}.log",
+    benchmark:
+        "{study}/benchmarks/train_network_{fidelity}_w{weight}.tsv"
+    priority: STAGE_PRIORITY["models"]
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    params:
+        code=library(
+            "learning.network", "learning.burner_data", "learning.training", "base.runtime"
+        ),
+        split=study_params,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+        network=weighted_network,
+        N=config["N"],
+    script:
+        "../scripts/train_network.py"
+
+
+rule fine_tune_network:
+    """The network of a simulated set alone, fine-tuned on a study's real training pairs."""
+    input:
+        unpack(root_dataset),
+        model=lambda wildcards: (
+            f"{root_of(wildcards.study)}/models/network_{wildcards.fidelity}_sim_only.pt"
+        ),
+        burner=root_burner_runs,
+    output:
+        model="{study}/models/network_{fidelity}_finetuned.pt",
+        metrics="{study}/models/network_{fidelity}_finetuned.json",
+    log:
+        "{study}/logs/fine_tune_network_{fidelity}.log",
+    benchmark:
+        "{study}/benchmarks/fine_tune_network_{fidelity}.tsv"
+    priority: STAGE_PRIORITY["models"]
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library(
+            "learning.fine_tune",
+            "learning.network",
+            "learning.burner_data",
+            "learning.training",
+            "base.runtime",
+        ),
+        split=study_params,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+        fine_tune=fine_tune_settings,
+    script:
+        "../scripts/fine_tune_network.py"
+
+
+rule fleet_data:
+    """The fleet's data given a fair chance (default split): the network at each weight of the
+    real pairs and fine-tuned on them, beside identified and drive_model, under the default
+    prior and the priors that cost the network most."""
+    input:
+        unpack(fleet_data_inputs),
+    output:
+        csv=report(
+            "results/evidence/reading/fleet_data.csv",
+            caption="../report/fleet_data.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/fleet_data.md",
+    log:
+        "results/logs/fleet_data.log",
+    benchmark:
+        "results/benchmarks/fleet_data.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.fleet_data", "study.table1", "study.runfile", "base.runtime"),
+        pairs=validation("results"),
+        settings=FLEET_DATA_SETTINGS,
+        weights=FLEET_DATA["real_weights"],
+        bootstrap=EVIDENCE["bootstrap"],
+    script:
+        "../scripts/fleet_data.py"
+
+
+rule consistent_fraction:
+    """The consistent network against the training tasks per training system, beside the
+    network of the simulated set alone: do more real pairs help it?"""
+    input:
+        tables=[f"{study_dir(seed, k)}/table1_evidence.csv" for k, seed in FRACTION_STUDIES],
+    output:
+        csv=report(
+            "results/evidence/reading/consistent_fraction.csv",
+            caption="../report/consistent_fraction.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/consistent_fraction.md",
+    log:
+        "results/logs/consistent_fraction.log",
+    benchmark:
+        "results/benchmarks/consistent_fraction.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.fleet_data", "study.reading", "learning.simulator", "base.runtime"),
+        network=burner_method("consistent", FIDELITY),
+        fidelity=FIDELITY,
+        level=EVIDENCE["level"],
+        scopes=CREDIT_SCOPES,
+        n_pairs=len(SYSTEMS) * len(TASKS),
+        covers=(
+            "Over splits only the training tasks vary (the first evidence/fraction_splits "
+            "split seeds, all of them at the default number): the machines, the network seed "
+            "and the simulator seed stay; the network of the simulated set alone runs once per "
+            "pair, so its values vary only by which pairs are validation pairs."
+        ),
+    script:
+        "../scripts/consistent_fraction.py"
+
+
+rule train_param_network:
+    """The physics head: a network that reads a machine's parameters from its burner run,
+    trained on a study root's consistent simulated set."""
+    input:
+        simulated=lambda wildcards: [
+            f"{wildcards.root}/simulated/consistent/shard{k}.npz" for k in SHARDS
+        ],
+    output:
+        model="{root}/models/param_network.pt",
+        curves="{root}/models/param_network_loss.csv",
+        metrics="{root}/models/param_network.json",
+    log:
+        "{root}/logs/train_param_network.log",
+    benchmark:
+        "{root}/benchmarks/train_param_network.tsv"
+    priority: STAGE_PRIORITY["models"]
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    params:
+        code=library(
+            "learning.param_network",
+            "learning.identify",
+            "learning.burner_data",
+            "base.runtime",
+        ),
+        config=identification_config,
+        network=param_network_settings,
+    script:
+        "../scripts/train_param_network.py"
+
+
+rule predict_param_network:
+    """The physics head's start of every pair of a study root: the consistent labels' control
+    step on each machine as the parameter network reads its burner run."""
+    input:
+        model=lambda wildcards: f"{network_root(wildcards.root)}/models/param_network.pt",
+        burner=root_burner_runs,
+        drive=lambda wildcards: drive_solver(
+            fidelity_simulator("consistent", wildcards.root)["consistent"]["delay_ticks"]
+        ),
+    output:
+        "{root}/predictions/param_network.json",
+    log:
+        "{root}/logs/predict/param_network.log",
+    benchmark:
+        "{root}/benchmarks/predict/param_network.tsv"
+    priority: STAGE_PRIORITY["predictions"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library(
+            "study.predict",
+            "learning.param_network",
+            "learning.identify",
+            "control.drive_ocp",
+            "base.runtime",
+        ),
+        pairs=identified_pairs,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+        config=identification_config,
+    script:
+        "../scripts/predict_param_network.py"
+
+
+rule identify_simulated:
+    """Every simulated machine of a shard of the consistent set identified from its burner run
+    (at the simulator's one delay), the informed network's inputs."""
+    input:
+        shard="{root}/simulated/consistent/shard{shard}.npz",
+        control=ILC_SOLVERS["control"],
+        rollouts=simulated_fit_rollouts,
+    output:
+        "{root}/simulated/consistent/fits/shard{shard}.npz",
+    log:
+        "{root}/logs/identify_simulated/shard{shard}.log",
+    benchmark:
+        "{root}/benchmarks/identify_simulated/shard{shard}.tsv"
+    priority: STAGE_PRIORITY["training data"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=60,
+    params:
+        code=library("learning.identify", "control.ocp", "learning.simulator", "base.runtime"),
+        config=identification_config,
+    script:
+        "../scripts/identify_simulated.py"
+
+
+rule train_network_informed:
+    """The two-legged network given the identified parameters as extra inputs."""
+    input:
+        unpack(root_dataset),
+        simulated=member_shards,
+        fits=lambda wildcards: [
+            f"{wildcard_root(wildcards)}/simulated/consistent/fits/shard{k}.npz" for k in SHARDS
+        ],
+        burner=root_burner_runs,
+        machine_fits=lambda wildcards: [
+            f"{wildcard_root(wildcards)}/identified/sys{s}.json"
+            for s in root_systems(wildcard_root(wildcards))
+        ],
+    output:
+        model="{study}/models/network_consistent_informed.pt",
+        curves="{study}/models/network_loss_consistent_informed.csv",
+        metrics="{study}/models/network_consistent_informed.json",
+    log:
+        "{study}/logs/train_network_consistent_informed.log",
+    benchmark:
+        "{study}/benchmarks/train_network_consistent_informed.tsv"
+    priority: STAGE_PRIORITY["models"]
+    conda:
+        STUDY_ENV
+    threads: config["network"]["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    params:
+        code=library(
+            "learning.informed", "learning.burner_data", "learning.training", "base.runtime"
+        ),
+        split=study_params,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+        network=root_network,
+        N=config["N"],
+    script:
+        "../scripts/train_network_informed.py"
+
+
+rule predict_informed:
+    """The informed network's start for a study's validation pairs."""
+    input:
+        model=lambda wildcards: (
+            f"{network_root(wildcards.study)}/models/network_consistent_informed.pt"
+        ),
+        metrics=lambda wildcards: (
+            f"{network_root(wildcards.study)}/models/network_consistent_informed.json"
+        ),
+        burner=root_burner_runs,
+        fits=lambda wildcards: [
+            f"{root_of(wildcards.study)}/identified/sys{s}.json"
+            for s in root_systems(root_of(wildcards.study))
+        ],
+    output:
+        "{study}/predictions/{method}.json",
+    log:
+        "{study}/logs/predict/{method}.log",
+    benchmark:
+        "{study}/benchmarks/predict/{method}.tsv"
+    wildcard_constraints:
+        method="burner_consistent_informed",
+    priority: STAGE_PRIORITY["predictions"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library("learning.informed", "learning.burner_data", "base.runtime"),
+        pairs=ensemble_pairs,
+        tasks=config["tasks"],
+        systems=root_systems_param,
+    script:
+        "../scripts/predict_informed.py"
 
 
 rule identification_summary:
@@ -262,6 +587,37 @@ rule gap_table:
         "../scripts/gap_table.py"
 
 
+rule fig_gap:
+    """The gap figure: every start's saving over the splits and over the fleets."""
+    input:
+        splits="results/evidence/reading/gap_splits.csv",
+        fleets="results/evidence/reading/gap_fleets.csv",
+    output:
+        png=report(
+            "results/evidence/reading/gap.png",
+            caption="../report/gap_figure.rst",
+            category="Evidence",
+        ),
+        pdf="results/evidence/reading/gap.pdf",
+    log:
+        "results/logs/fig_gap.log",
+    benchmark:
+        "results/benchmarks/fig_gap.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.gap_figure", "study.figures"),
+        methods=GAP_LABELS,
+        reference="true_model",
+        scope="average",
+    script:
+        "../scripts/fig_gap.py"
+
+
 rule evidence_identified:
     """Sub-target: the identified start, its check against the truth, its Table I rows."""
     input:
@@ -272,6 +628,14 @@ rule evidence_virtual:
     """Sub-target: every start on the virtual validation set."""
     input:
         "results/evidence/reading/virtual_validation.md",
+
+
+rule evidence_fleet_data:
+    """Sub-target: the fleet's data given a fair chance (default split, three priors; the
+    consistent network's training-fraction curve)."""
+    input:
+        "results/evidence/reading/fleet_data.md",
+        "results/evidence/reading/consistent_fraction.md",
 
 
 rule evidence_reading:

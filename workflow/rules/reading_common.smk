@@ -16,21 +16,78 @@ VIRTUAL_METHODS = [
     "identified",
     burner_method("consistent", FIDELITY),
     *VARIANT_METHODS,
+    "param_network",
+    "burner_consistent_informed",
     "burner_sim_only",
     "drive_model",
+]
+FLEET_DATA = EVIDENCE["reading"]["fleet_data"]  # the fleet's data, given a fair chance
+REAL_WEIGHT = float(config["network"]["real_weight"])  # today's network's
+
+
+def prior_fidelity(prior=""):
+    """The consistent simulator's fidelity under ``prior`` (a name of evidence/priors; "": the
+    config's own priors)."""
+    return f"consistent-{prior}" if prior else "consistent"
+
+
+def weight_method(weight, prior=""):
+    """The consistent network with the real pairs at ``weight`` under ``prior``: the network of
+    the simulated set alone at 0, today's network at network/real_weight."""
+    fidelity = prior_fidelity(prior)
+    if float(weight) == 0:
+        return "burner_sim_only" if not prior else f"burner_{fidelity}_sim_only"
+    if float(weight) == REAL_WEIGHT:
+        return f"burner_{fidelity}"
+    return f"burner_{fidelity}_w{int(weight)}"
+
+
+def fleet_data_methods(prior=""):
+    """The network at every real-pair weight and fine-tuned, under ``prior``."""
+    return [
+        *[weight_method(w, prior) for w in FLEET_DATA["real_weights"]],
+        f"burner_{prior_fidelity(prior)}_finetuned",
+    ]
+
+
+FLEET_DATA_PRIORS = ["", *FLEET_DATA["priors"]]  # the default prior first
+# What the fleet-data table compares under each prior (the default split): the network at each
+# weight and fine-tuned, identified and drive_model under the same prior.
+FLEET_DATA_SETTINGS = [
+    {
+        "name": prior or "default",
+        "network": fleet_data_methods(prior),
+        "identified": f"identified-{prior}" if prior else "identified",
+        "drive": f"drive_model-{prior}" if prior else "drive_model",
+        "sim_only": weight_method(0, prior),
+        "prior": fidelity_simulator(prior_fidelity(prior))["consistent"],
+    }
+    for prior in FLEET_DATA_PRIORS
+]
+FLEET_DATA_METHODS = [
+    m
+    for s in FLEET_DATA_SETTINGS
+    for m in dict.fromkeys([*s["network"], s["sim_only"], s["identified"], s["drive"]])
 ]
 # The starts of the gap table (named as the predictions name them, then as Table I labels them):
 # the references, identified, today's consistent network and the variants the virtual
-# validation chose (evidence/reading/chosen), the network of the simulated set alone, drive_model.
-READING_METHODS = [
-    "true_model",
-    "oracle",
-    "identified",
-    burner_method("consistent", FIDELITY),
-    *EVIDENCE["reading"]["chosen"],
-    "burner_sim_only",
-    "drive_model",
-]
+# validation chose (evidence/reading/chosen), the fleet's data at the default prior (real pairs
+# weighted other than today's and 0, fine-tuned), the network of the simulated set alone,
+# drive_model.
+READING_METHODS = list(
+    dict.fromkeys(
+        [
+            "true_model",
+            "oracle",
+            "identified",
+            burner_method("consistent", FIDELITY),
+            *EVIDENCE["reading"]["chosen"],
+            *[m for m in fleet_data_methods() if m != "burner_sim_only"],
+            "burner_sim_only",
+            "drive_model",
+        ]
+    )
+)
 GAP_LABELS = [
     f"burner/{method_fidelity(m, FIDELITY)}" if m.startswith("burner") else m
     for m in READING_METHODS
@@ -70,16 +127,58 @@ def ensemble_models(wildcards):
     ]
 
 
+def fit_prior(fit):
+    """The prior of a fit's name: "" for identified, the sweep's name for identified-{name}."""
+    return fit.partition("-")[2]
+
+
 def identification_config(wildcards):
     """The config parts a fit depends on: the burner run's, the consistent simulator's priors
-    (of the job's study root; the virtual machines are the config's own) and the fit's."""
+    (of the job's study root, under the fit's prior; the virtual machines are the config's own)
+    and the fit's."""
     root = wildcards.root if hasattr(wildcards, "root") else "results"
+    fit = wildcards.fit if hasattr(wildcards, "fit") else "identified"
     cfg = root_config(root)
     return {
         **{k: cfg[k] for k in ("N", "dt", "model", "simulation", "example_task")},
         "ilc": {"model_substeps": cfg["ilc"]["model_substeps"]},
-        "simulator": fidelity_simulator("consistent", root),
+        "simulator": fidelity_simulator(prior_fidelity(fit_prior(fit)), root),
         "evidence": {"reading": {"identification": EVIDENCE["reading"]["identification"]}},
+    }
+
+
+def simulated_fit_rollouts(wildcards):
+    """The compiled rollout of the fit at the consistent simulator's delay."""
+    delay = int(fidelity_simulator("consistent", wildcards.root)["consistent"]["delay_ticks"])
+    return [rollout(s) for s in fit_structures(config) if s.delay_ticks == delay]
+
+
+def param_network_settings(wildcards):
+    """The parameter network's settings: the two-legged network's of the study root, its
+    burner leg's width as the hidden layers'."""
+    net = root_network(wildcards)
+    keys = ("epochs", "batch_size", "learning_rate", "holdout_fraction", "seed")
+    return {**{k: net[k] for k in keys}, "hidden": int(net["burner_hidden"])}
+
+
+def weighted_network(wildcards):
+    """The network settings of a study root with the real pairs at the job's weight."""
+    return {**root_network(wildcards), "real_weight": float(wildcards.weight)}
+
+
+def fine_tune_settings(wildcards):
+    """Fine-tuning's settings, seeded by the study root's network seed."""
+    return {**FLEET_DATA["fine_tune"], "seed": int(root_network(wildcards)["seed"])}
+
+
+def fleet_data_inputs(wildcards):
+    """The default split's runs of every start of the fleet-data table, and the networks'
+    fine-tuning records."""
+    return {
+        **study_runs("results", FLEET_DATA_METHODS),
+        "fine_tuned": [
+            f"results/models/network_{prior_fidelity(p)}_finetuned.json" for p in FLEET_DATA_PRIORS
+        ],
     }
 
 

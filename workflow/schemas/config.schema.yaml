@@ -488,7 +488,8 @@ properties:
       reading:
         type: object
         additionalProperties: false
-        required: [identification, virtual_machines, virtual_tasks, variants, chosen]
+        required: [identification, virtual_machines, virtual_tasks, variants, chosen,
+                   fleet_data]
         description: "reading a machine from its burner run (evidence_reading)"
         properties:
           identification:
@@ -536,6 +537,33 @@ properties:
                 description: "network seeds of the ensemble"
           chosen:
             type: array
-            items: {type: string, pattern: "^burner_consistent_(n[0-9]+|ensemble[0-9]+)$"}
+            items: {type: string, pattern: "^(burner_consistent_(n[0-9]+|ensemble[0-9]+|informed)|param_network)$"}
             uniqueItems: true
             description: "the variants the virtual validation chose for the evidence"
+          fleet_data:
+            type: object
+            additionalProperties: false
+            required: [real_weights, fine_tune, priors]
+            description: "the fleet's real pairs given a fair chance (evidence_fleet_data)"
+            properties:
+              real_weights:
+                type: array
+                items: {type: number, minimum: 0}
+                minItems: 1
+                uniqueItems: true
+                description: "loss weights of a real pair relative to a simulated sample"
+              fine_tune:
+                type: object
+                additionalProperties: false
+                required: [max_epochs, learning_rate]
+                properties:
+                  max_epochs:
+                    type: integer
+                    minimum: 1
+                    description: "most full-batch epochs on the real pairs"
+                  learning_rate: {type: number, exclusiveMinimum: 0}
+              priors:
+                type: array
+                items: {type: string}
+                uniqueItems: true
+                description: "names of evidence/priors the fleet's data are tried under"

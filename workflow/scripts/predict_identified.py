@@ -1,5 +1,6 @@
-"""Rule predict_identified: the identified start, the consistent labels' control step on each
-machine as the fit of its burner run reads it (``true_model`` on the fitted machine)."""
+"""Rule predict_identified: the identified start (or identified-{prior}), the consistent labels'
+control step on each machine as the fit of its burner run reads it (``true_model`` on the fitted
+machine)."""
 
 from hotstart.base.runtime import limit_threads, redirect_log
 
@@ -29,5 +30,6 @@ for path in inp.fits:
         fit = json.load(f)
     machines[int(fit["system"])] = fitted_machine(config["simulator"], model, fit)
 pairs = [(int(s), int(t)) for s, t in params.pairs]
-doc = {**predict_true_model(steps, machines, pairs, params.tasks, geometry), "method": "identified"}
+doc = {**predict_true_model(steps, machines, pairs, params.tasks, geometry),
+       "method": snakemake.wildcards.fit}  # noqa: F821
 write_atomic(snakemake.output[0], json.dumps(doc) + "\n")  # noqa: F821

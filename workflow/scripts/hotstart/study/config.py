@@ -174,10 +174,16 @@ def check_evidence(config: dict) -> None:
                               f"shards of {per_shard}")
     variants = {f"burner_consistent_n{int(n)}" for n in ev["reading"]["variants"]["samples"]}
     variants.add(f"burner_consistent_ensemble{int(ev['reading']['variants']['ensemble'])}")
+    variants.update(("param_network", "burner_consistent_informed"))  # the physics-aware two
     for i, name in enumerate(ev["reading"]["chosen"]):
         if name not in variants:
             raise ConfigError(f"config key 'evidence/reading/chosen/{i}': {name!r} is not a "
                               f"variant of evidence/reading/variants ({sorted(variants)})")
+    fleet_data = ev["reading"]["fleet_data"]
+    for i, name in enumerate(fleet_data["priors"]):
+        if name not in ev["priors"]:
+            raise ConfigError(f"config key 'evidence/reading/fleet_data/priors/{i}': {name!r} is "
+                              f"not a prior of evidence/priors ({sorted(ev['priors'])})")
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")
