@@ -389,8 +389,10 @@ evidence:
     # results/evidence/reading/virtual_validation.md.
     variants: {samples: [3000, 10000], ensemble: 5}
     # The pick (virtual_validation.md, paired difference to today's network [bootstrap 95%]):
-    # 3000 samples 21 [18, 25], 10000 samples 23 [20, 27], the ensemble of 5 seeds 2 [0.3, 4].
-    chosen: [burner_consistent_n3000, burner_consistent_n10000, burner_consistent_ensemble5]
+    # 3000 samples 21 [18, 25], 10000 samples 23 [20, 27], the ensemble of 5 seeds 2 [0.3, 4];
+    # measured after them, the physics head 22 [19, 26], the informed network 10 [6, 14].
+    chosen: [burner_consistent_n3000, burner_consistent_n10000, burner_consistent_ensemble5,
+             param_network, burner_consistent_informed]
     # The fleet's data, given a fair chance (evidence_fleet_data): the consistent network at each
     # weight of the real pairs in `real_weights` (relative to a simulated sample; 0 is the network
     # of the simulated set alone, burner_sim_only; network/real_weight is today's network), and

@@ -225,7 +225,8 @@ def gap_covers(wildcards):
         return (
             "Over splits only the training tasks vary: the machines, the network seeds and the "
             "simulator seed are the same in every split; the starts that need no split "
-            "(true_model, oracle, identified, burner/consistent_sim_only, drive_model) run "
+            "(true_model, oracle, identified, param_network, burner/consistent_sim_only, "
+            "drive_model) run "
             "once per pair, so their values vary only by which pairs are validation pairs."
         )
     return (
