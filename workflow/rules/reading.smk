@@ -342,6 +342,7 @@ rule predict_param_network:
             "study.predict",
             "learning.param_network",
             "learning.identify",
+            "learning.burner_data",
             "control.drive_ocp",
             "base.runtime",
         ),
