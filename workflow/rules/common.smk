@@ -184,7 +184,8 @@ def fleet_config(seed, base=None):
         "fraction_splits": 1,
         "fidelities": [f for f in EVIDENCE["fidelities"] if f != "plant"],
         "priors": {},
-        "reading": {  # the prior-shift sweep is the config's own: no prior to try the fleet's data under
+        # the prior-shift sweep is the config's own: no prior to try the fleet's data under
+        "reading": {
             **EVIDENCE["reading"],
             "fleet_data": {**EVIDENCE["reading"]["fleet_data"], "priors": []},
         },

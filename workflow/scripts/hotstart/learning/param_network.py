@@ -26,7 +26,7 @@ from torch import nn
 from ..control.identification import Prior, with_parameters
 from ..control.model import ModelParams
 from ..control.plant import PlantParams
-from .network import Scaler
+from .network import Scaler, _tensor
 from .simulator import draw_machine, draw_task, virtual_plant
 
 
@@ -59,10 +59,6 @@ class ParamNet(nn.Module):
 
     def forward(self, burner: torch.Tensor) -> torch.Tensor:
         return self.layers(burner)
-
-
-def _tensor(x) -> torch.Tensor:
-    return torch.as_tensor(np.asarray(x), dtype=torch.float32)
 
 
 @dataclass

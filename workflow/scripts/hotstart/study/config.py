@@ -174,7 +174,7 @@ def check_evidence(config: dict) -> None:
                               f"shards of {per_shard}")
     variants = {f"burner_consistent_n{int(n)}" for n in ev["reading"]["variants"]["samples"]}
     variants.add(f"burner_consistent_ensemble{int(ev['reading']['variants']['ensemble'])}")
-    variants.update(("param_network", "burner_consistent_informed"))  # the physics-aware two
+    variants.update(("param_network", "burner_consistent_informed"))  # the physics-aware ones
     for i, name in enumerate(ev["reading"]["chosen"]):
         if name not in variants:
             raise ConfigError(f"config key 'evidence/reading/chosen/{i}': {name!r} is not a "
