@@ -1,8 +1,8 @@
 """Per-rule job times and peak memory of the last workflow run, against the speed targets.
 
 Usage: python benchmarks/stage_times.py [results]
-Reads Snakemake's benchmark files (results/benchmarks, and results/evidence/*/benchmarks for the
-evidence sweep's other splits), the ILC run times the ILC jobs log
+Reads Snakemake's benchmark files (results/benchmarks, and results/evidence/**/benchmarks for the
+evidence's other study roots: splits, fleets, virtual machines), the ILC run times the ILC jobs log
 (results/logs) and the simulated set's size. Prints, per rule: jobs, summed, median and longest
 job seconds and peak resident memory (max_rss, MB); then each target with hit or miss (medians).
 The wall time of a stage on 2 cores is about its summed seconds / 2 for rules with many jobs.
@@ -33,8 +33,8 @@ def rule_of(rel: Path) -> str:
 
 def job_table(root: Path, evidence: bool = False) -> pd.DataFrame:
     """Every job's seconds and peak memory: the study's (results/benchmarks), or the evidence
-    studies' (results/evidence/*/benchmarks)."""
-    folders = sorted(root.glob("evidence/*/benchmarks")) if evidence else [root / "benchmarks"]
+    studies' (every results/evidence/**/benchmarks: splits, fleets, the virtual machines)."""
+    folders = sorted(root.glob("evidence/**/benchmarks")) if evidence else [root / "benchmarks"]
     rows = []
     for folder in folders:
         for path in sorted(folder.rglob("*.tsv")):
@@ -113,7 +113,9 @@ def main() -> None:
         print("evidence studies (results/evidence/*/), jobs of the sweep's other splits:")
         print(ev.sort_values("total_s", ascending=False).round(2).to_string())
         print(f"evidence studies: {ev['total_s'].sum():.0f} s of job time (the evidence's "
-              "shared jobs, e.g. the oracle, segments and simulated sets, are counted above)\n")
+              "shared jobs, e.g. the oracle, segments and simulated sets, are counted above)")
+        print(f"every job under {root}: {table['total_s'].sum() + ev['total_s'].sum():.0f} s "
+              "of job time\n")
     for name, (value, target, unit) in figures(root, table).items():
         line = show(name, value, target, unit)
         if name.startswith("peak memory"):
