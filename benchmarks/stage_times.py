@@ -110,7 +110,7 @@ def main() -> None:
     if len(extra):
         ev = extra.groupby("rule").agg(jobs=("s", "size"), total_s=("s", "sum"),
                                        median_s=("s", "median"))
-        print("evidence studies (results/evidence/*/), jobs of the sweep's other splits:")
+        print("evidence studies (results/evidence/**/), jobs of the evidence's other study roots:")
         print(ev.sort_values("total_s", ascending=False).round(2).to_string())
         print(f"evidence studies: {ev['total_s'].sum():.0f} s of job time (the evidence's "
               "shared jobs, e.g. the oracle, segments and simulated sets, are counted above)")
