@@ -13,6 +13,7 @@ from conftest import ROOT, copy_workflow, snakemake
 from hotstart.control.identification import Prior, identify, measurement_std, with_parameters
 from hotstart.control.model import ModelParams
 from hotstart.control.plant import Plant, PlantParams
+from hotstart.control.sensitivity import x_slider_sensitivity
 from hotstart.control.tasks import Task, tau_from_p
 from hotstart.learning.burner import default_parameters
 from hotstart.learning.identify import (
@@ -119,37 +120,52 @@ def burner_inputs(config, steps):
     p, theta_ref = default_parameters(steps[0], nominal, reference)
     tau_ff = tau_from_p(p, reference, int(config["N"]))
 
-    def simulate(machine: PlantParams) -> np.ndarray:
-        plant = Plant(machine, int(config["N"]), float(config["dt"]), 2, 10, "linear",
-                      (nominal.l1, nominal.l2))
-        return plant.run(tau_ff, theta_ref).x_slider
+    def plant(machine: PlantParams) -> Plant:
+        return Plant(machine, int(config["N"]), float(config["dt"]), 2, 10, "linear",
+                     (nominal.l1, nominal.l2))
 
-    return simulate
+    def simulate(machine: PlantParams) -> np.ndarray:
+        return plant(machine).run(tau_ff, theta_ref).x_slider
+
+    def sensitivity(machine: PlantParams) -> np.ndarray:
+        return x_slider_sensitivity(plant(machine), tau_ff, theta_ref, prior_of(config).names)[1]
+
+    return simulate, sensitivity
 
 
 def test_identify_reads_a_machines_drive_from_its_burner_run(config, burner_inputs):
     """System 2 (delay 2 ticks, lag 3.5 ms, play 2.5 mrad) measured through its encoder: the fit
-    finds the delay among 1..3, the lag and play to a tenth of their prior spread, and says the
-    run determines those but not the crank inertia J1."""
+    finds the delay among 1..3, an objective no higher than the truth's, the lag and play within
+    two of their posterior standard deviations, and says the run determines those (posterior
+    below a fifth of the prior's) but not the crank inertia J1."""
     sim = consistent(config)
     nominal = ModelParams.from_dict(config["model"])
     machine = PlantParams.from_config(config["systems"][1])
-    measured = burner_inputs(machine)
+    simulate, sensitivity = burner_inputs
+    measured = simulate(machine)
     prior = prior_of(config)
     fit = identify(measured, identification_template(sim, nominal), prior, [1, 2, 3],
-                   burner_inputs, measurement_std(8192, nominal.l1), max_evaluations=200)
+                   simulate, sensitivity, measurement_std(8192, nominal.l1),
+                   max_evaluations=200)
     assert fit.delay_ticks == 2
     assert fit.objective[2] < min(fit.objective[1], fit.objective[3])
     true = truth(machine, fit.names)
     ratio = dict(zip(fit.names, fit.posterior_std / fit.prior_std, strict=True))
+    z_true = (np.array([true[k] for k in fit.names]) - prior.mean) / prior.std
+    at_truth = with_parameters(identification_template(sim, nominal), fit.names,
+                               prior.values(z_true), 2)
+    r = np.concatenate([(simulate(at_truth) - measured) / measurement_std(8192, nominal.l1),
+                        z_true])
+    assert fit.objective[2] <= 0.5 * r @ r
     for name in ("T_lag", "play"):
         i = fit.names.index(name)
-        assert abs(fit.values[i] - true[name]) < 0.1 * prior.std[i], name
+        assert abs(fit.values[i] - true[name]) < 2 * fit.posterior_std[i], name
         assert ratio[name] < 0.2, name
     assert ratio["J1"] > 0.8
     assert fit.rms[2] < 2 * measurement_std(8192, nominal.l1)  # about the encoder's rounding
     doc = fit.to_dict()
     assert set(doc["parameters"]) == set(fit.names) and doc["delay_ticks"] == 2
+    assert doc["jacobians"] >= 3 and doc["evaluations"] >= doc["jacobians"]  # one a delay at least
     # the document builds the machine the predictions plan on
     back = fitted_machine(sim, nominal, {**doc, "system": 2})
     assert back.delay_ticks == 2 and back.T_lag == pytest.approx(doc["parameters"]["T_lag"])

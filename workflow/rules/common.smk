@@ -346,6 +346,11 @@ def rollout(structure):
 
 
 @functools.lru_cache(maxsize=None)
+def sensitivity(structure):
+    """The compiled sensitivities of the fit's run of a plant structure (``build_sensitivity``)."""
+    return f"results/solvers/sensitivity_{structure.key}.so"
+
+
 def root_rollouts(root):
     """The compiled rollout of each machine of a study root, by system id."""
     cfg = root_config(root)

@@ -14,6 +14,7 @@ rule identify:
         burner="{root}/burner/sys{system}.csv",
         control=ILC_SOLVERS["control"],
         rollouts=IDENTIFICATION_ROLLOUTS,
+        sensitivities=IDENTIFICATION_SENSITIVITIES,
     output:
         "{root}/{fit}/sys{system}.json",
     log:
@@ -361,6 +362,7 @@ rule identify_simulated:
         shard="{root}/simulated/consistent/shard{shard}.npz",
         control=ILC_SOLVERS["control"],
         rollouts=simulated_fit_rollouts,
+        sensitivities=simulated_fit_sensitivities,
     output:
         "{root}/simulated/consistent/fits/shard{shard}.npz",
     log:

@@ -1,6 +1,7 @@
 # Helpers of reading.smk (the reading evidence): its roots, methods and inputs.
 
 IDENTIFICATION_ROLLOUTS = [rollout(s) for s in fit_structures(config)]  # every delay tried
+IDENTIFICATION_SENSITIVITIES = [sensitivity(s) for s in fit_structures(config)]
 IDENTIFICATION_DELAYS = [s.delay_ticks for s in fit_structures(config)]
 READING_ROOTS = ["results", *[fleet_root(s) for s in FLEET_SEEDS]]
 VARIANTS = EVIDENCE["reading"]["variants"]
@@ -147,10 +148,20 @@ def identification_config(wildcards):
     }
 
 
+def simulated_fit_structures(wildcards):
+    """The fit's plant structure at the consistent simulator's delay."""
+    delay = int(fidelity_simulator("consistent", wildcards.root)["consistent"]["delay_ticks"])
+    return [s for s in fit_structures(config) if s.delay_ticks == delay]
+
+
 def simulated_fit_rollouts(wildcards):
     """The compiled rollout of the fit at the consistent simulator's delay."""
-    delay = int(fidelity_simulator("consistent", wildcards.root)["consistent"]["delay_ticks"])
-    return [rollout(s) for s in fit_structures(config) if s.delay_ticks == delay]
+    return [rollout(s) for s in simulated_fit_structures(wildcards)]
+
+
+def simulated_fit_sensitivities(wildcards):
+    """The compiled sensitivities of the fit at the consistent simulator's delay."""
+    return [sensitivity(s) for s in simulated_fit_structures(wildcards)]
 
 
 def param_network_settings(wildcards):

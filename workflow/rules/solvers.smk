@@ -43,3 +43,28 @@ rule build_rollout:
         ticks_per_sample=config["simulation"]["ticks_per_sample"],
     script:
         "../scripts/build_rollout.py"
+
+
+rule build_sensitivity:
+    """Compile the exact forward sensitivities of the fit's run of one plant structure to the
+    parameters the fit may read (``identified``)."""
+    output:
+        "results/solvers/sensitivity_{structure}.so",
+    log:
+        "results/logs/build_sensitivity/{structure}.log",
+    benchmark:
+        "results/benchmarks/build_sensitivity/{structure}.tsv"
+    priority: 10
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        code=library("control.sensitivity", "learning.identify", "control.codegen"),
+        N=config["N"],
+        dt=config["dt"],
+        ticks_per_sample=config["simulation"]["ticks_per_sample"],
+    script:
+        "../scripts/build_sensitivity.py"

@@ -24,9 +24,10 @@ control = ControlStep(int(config["N"]), float(config["dt"]), int(config["ilc"]["
 default = default_parameters(control, ModelParams.from_dict(config["model"]),
                              Task.from_dict(config["example_task"]))
 rollouts = {Path(f).stem.removeprefix("rollout_"): f for f in inp.rollouts}
+sensitivities = {Path(f).stem.removeprefix("sensitivity_"): f for f in inp.sensitivities}
 measured = pd.read_csv(inp.burner)["x_slider"].to_numpy()
-fit = fit_burner_run(config, measured, default, rollouts)
+fit = fit_burner_run(config, measured, default, rollouts, sensitivities)
 print(f"system {snakemake.wildcards.system}: delay {fit.delay_ticks} ticks, "  # noqa: F821
-      f"{fit.evaluations} runs, {fit.status}", file=sys.stderr)
+      f"{fit.evaluations} runs, {fit.jacobians} Jacobians, {fit.status}", file=sys.stderr)
 doc = {"system": int(snakemake.wildcards.system), **fit.to_dict()}  # noqa: F821
 write_atomic(snakemake.output[0], json.dumps(doc, indent=1) + "\n")  # noqa: F821

@@ -31,15 +31,17 @@ control = ControlStep(int(config["N"]), float(config["dt"]), int(config["ilc"]["
 default = default_parameters(control, ModelParams.from_dict(config["model"]),
                              Task.from_dict(config["example_task"]))
 rollouts = {Path(f).stem.removeprefix("rollout_"): f for f in inp.rollouts}
+sensitivities = {Path(f).stem.removeprefix("sensitivity_"): f for f in inp.sensitivities}
 shard = np.load(inp.shard)
 values, objective, success, names = [], [], [], None
 for i, run in zip(shard["index"], shard["burner"], strict=True):
-    fit = fit_burner_run(config, run, default, rollouts)
+    fit = fit_burner_run(config, run, default, rollouts, sensitivities)
     names = fit.names
     values.append(fit.values)
     objective.append(fit.objective[delay])
     success.append(fit.success)
-    print(f"sample {int(i)}: {fit.evaluations} runs, {fit.status}", file=sys.stderr)
+    print(f"sample {int(i)}: {fit.evaluations} runs, {fit.jacobians} Jacobians, {fit.status}",
+          file=sys.stderr)
 buf = io.BytesIO()
 np.savez(buf, index=shard["index"], values=np.array(values), names=np.array(names),
          prior_mean=fit.prior_mean, prior_std=fit.prior_std, objective=np.array(objective),

@@ -12,9 +12,11 @@ range is fitted and the one with the lowest objective kept.
 
 The simulated run of the fit has no encoder quantization (a rounded reading is piecewise
 constant in the parameters, so it has no useful derivative); the measurement's standard
-deviation is that rounding's, one count through the crank over sqrt(12). The curvature of the
-objective at the fit (Gauss-Newton, J^T J) gives each parameter's posterior standard deviation:
-near its prior's, the run does not determine it.
+deviation is that rounding's, one count through the crank over sqrt(12). The Jacobian of the
+residuals is exact: the run's forward sensitivities to the parameters (``sensitivity``), not
+finite differences. The curvature of the objective at the fit (Gauss-Newton, J^T J, from the same
+Jacobian) gives each parameter's posterior standard deviation: near its prior's, the run does
+not determine it.
 """
 
 from __future__ import annotations
@@ -88,7 +90,8 @@ class Identified:
     rms: dict[int, float]  # rms data residual [m] per delay
     success: bool
     status: str
-    evaluations: int  # simulated runs, the finite-difference Jacobians' included
+    evaluations: int  # simulated runs of the residuals, every delay's
+    jacobians: int  # sensitivity runs (one per Jacobian), every delay's
 
     def machine(self, template: PlantParams) -> PlantParams:
         """``template`` with the fitted parameters and delay."""
@@ -105,7 +108,7 @@ class Identified:
             "objective": {str(d): float(v) for d, v in self.objective.items()},
             "rms": {str(d): float(v) for d, v in self.rms.items()},
             "success": bool(self.success), "status": self.status,
-            "evaluations": int(self.evaluations),
+            "evaluations": int(self.evaluations), "jacobians": int(self.jacobians),
         }
 
 
@@ -116,12 +119,14 @@ def measurement_std(cpr: int, crank: float) -> float:
 
 
 def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: list[int],
-             simulate: Callable[[PlantParams], np.ndarray], sigma: float,
+             simulate: Callable[[PlantParams], np.ndarray],
+             sensitivity: Callable[[PlantParams], np.ndarray], sigma: float,
              max_evaluations: int = 400) -> Identified:
     """Fit the parameters of ``prior`` and the delay (each of ``delays``) to ``measured``.
 
     ``simulate``: the run's x_slider on a machine (the known inputs, no quantization);
-    ``max_evaluations``: scipy's ``max_nfev`` per delay (runs outside the Jacobians);
+    ``sensitivity``: its derivatives by the parameters of ``prior`` in their order (N x k);
+    ``max_evaluations``: scipy's ``max_nfev`` per delay (runs of the residuals);
     ``template``: the known rest of the machine (PID, play contact, encoder off). A delay whose
     fit fails is kept with its objective; ``success`` is that of the chosen delay.
     """
@@ -132,26 +137,34 @@ def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: 
         raise ValueError("identify: no delay to try")
     lo = (prior.lower - prior.mean) / prior.std
     hi = (prior.upper - prior.mean) / prior.std
+    k = len(prior.names)
     fits = {}
-    evaluations = 0
+    evaluations = jacobians = 0
 
     def fit(d: int, z0: np.ndarray):
-        nonlocal evaluations
+        nonlocal evaluations, jacobians
+
+        def machine(z: np.ndarray) -> PlantParams:
+            return with_parameters(template, prior.names, prior.values(z), d)
 
         def residuals(z: np.ndarray) -> np.ndarray:
-            x = simulate(with_parameters(template, prior.names, prior.values(z), d))
-            return np.concatenate([(x - measured) / sigma, z])
+            return np.concatenate([(simulate(machine(z)) - measured) / sigma, z])
 
-        # Central differences: forward ones stopped a held-out virtual machine's fit of its
-        # true delay short, far from the truth (objective 309 against the truth's 44).
+        def jacobian(z: np.ndarray, *_) -> np.ndarray:
+            dx = np.asarray(sensitivity(machine(z)), dtype=float)
+            if dx.shape != (measured.size, k):
+                raise ValueError(f"identify: sensitivity of shape {dx.shape}, not "
+                                 f"{(measured.size, k)}")
+            return np.vstack([dx * (prior.std / sigma)[None, :], np.eye(k)])
+
         res = least_squares(residuals, np.clip(z0, lo, hi), bounds=(lo, hi), method="trf",
-                            jac="3-point", x_scale=1.0, max_nfev=int(max_evaluations))
-        # scipy's nfev leaves the Jacobian's runs out: 2 per parameter per Jacobian here
-        evaluations += int(res.nfev) + 2 * len(prior.names) * int(res.njev)
+                            jac=jacobian, x_scale=1.0, max_nfev=int(max_evaluations))
+        evaluations += int(res.nfev)
+        jacobians += int(res.njev)
         return res
 
     for d in sorted(set(int(v) for v in delays)):
-        fits[d] = fit(d, np.zeros(len(prior.names)))
+        fits[d] = fit(d, np.zeros(k))
     best = min(fits, key=lambda d: fits[d].cost)
     res = fits[best]
     jac = res.jac
@@ -159,7 +172,7 @@ def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: 
         cov = np.linalg.inv(jac.T @ jac)
         post = np.sqrt(np.clip(np.diag(cov), 0.0, None))
     except np.linalg.LinAlgError:
-        post = np.full(len(prior.names), np.nan)
+        post = np.full(k, np.nan)
     n = measured.size
     return Identified(
         names=tuple(prior.names), values=prior.values(res.x), posterior_std=post * prior.std,
@@ -167,4 +180,5 @@ def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: 
         prior_std=np.asarray(prior.std, dtype=float), delay_ticks=best,
         objective={d: float(r.cost) for d, r in fits.items()},
         rms={d: float(np.sqrt(np.mean(r.fun[:n] ** 2)) * sigma) for d, r in fits.items()},
-        success=bool(res.success), status=str(res.message), evaluations=evaluations)
+        success=bool(res.success), status=str(res.message), evaluations=evaluations,
+        jacobians=jacobians)

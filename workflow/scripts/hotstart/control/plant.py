@@ -330,6 +330,14 @@ class Plant:
         z0[nx + 1] = theta_ref0 - np.pi  # pi is on the encoder grid for any even cpr
         return z0
 
+    def initial_state_derivative(self, name: str) -> np.ndarray:
+        """d ``initial_state`` / d parameter ``name`` (a ``PlantParams.vector`` entry): only the
+        play moves it, through the crank's resting angle."""
+        dz0 = np.zeros(self._nz)
+        if name == "play" and self._play:
+            dz0[2] = 0.5
+        return dz0
+
     def reference_ticks(self, theta_ref: np.ndarray) -> np.ndarray:
         """theta_ref at the controller ticks: linearly interpolated between samples, or held."""
         if self.reference_hold == "zoh":

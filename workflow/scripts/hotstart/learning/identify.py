@@ -23,9 +23,14 @@ from ..control.identification import (
 )
 from ..control.model import ModelParams
 from ..control.plant import PlantParams, Structure
+from ..control.sensitivity import x_slider_sensitivity
 from ..control.tasks import Task, tau_from_p
 from .simulator import PERTURBED, priors
 from .virtual import config_plant
+
+# Every parameter the fit may read, in its order (``identification_prior``'s rows): a prior
+# fits those of them with a spread. The compiled sensitivities take them all.
+CANDIDATES = (*PERTURBED, "tau_c", "f_c", "T_lag", "play")
 
 
 def identification_prior(sim: dict, nominal: ModelParams, tick: float, substeps: int,
@@ -72,22 +77,32 @@ def fit_structures(config: dict) -> list[Structure]:
     return [Structure(d, substeps, True, True, False) for d in range(int(lo), int(hi) + 1)]
 
 
+def fit_prior(config: dict) -> Prior:
+    """The fit's prior and search range of a study config (its consistent simulator's draws)."""
+    sim = {**config["simulator"], "fidelity": "consistent"}
+    tps = int(config["simulation"]["ticks_per_sample"])
+    return identification_prior(sim, ModelParams.from_dict(config["model"]),
+                                float(config["dt"]) / tps,
+                                int(config["simulation"]["substeps_per_tick"]),
+                                float(config["evidence"]["reading"]["identification"]["sigmas"]))
+
+
 def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray, np.ndarray],
-                   rollouts: dict[str, str] | None = None) -> Identified:
+                   rollouts: dict[str, str] | None = None,
+                   sensitivities: dict[str, str] | None = None) -> Identified:
     """The consistent simulator's parameters of the machine whose burner run is ``measured``.
 
     ``config``: the study config, its ``simulator`` the consistent simulator's (its priors are
-    the fit's); ``default``: the burner run's (p, theta_ref); ``rollouts``: compiled rollouts by
+    the fit's); ``default``: the burner run's (p, theta_ref); ``rollouts`` and
+    ``sensitivities``: compiled rollouts and sensitivity functions (of ``CANDIDATES``) by
     structure key (``fit_structures``).
     """
     rollouts = rollouts or {}
+    sensitivities = sensitivities or {}
     sim = {**config["simulator"], "fidelity": "consistent"}
     settings = config["evidence"]["reading"]["identification"]
     nominal = ModelParams.from_dict(config["model"])
-    tps = int(config["simulation"]["ticks_per_sample"])
-    substeps = int(config["simulation"]["substeps_per_tick"])
-    prior = identification_prior(sim, nominal, float(config["dt"]) / tps, substeps,
-                                 float(settings["sigmas"]))
+    prior = fit_prior(config)
     reference = Task.from_dict(config["example_task"])
     p, theta_ref = default
     tau_ff = tau_from_p(p, reference, int(config["N"]))
@@ -95,9 +110,18 @@ def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray
     def simulate(machine: PlantParams) -> np.ndarray:
         return config_plant(config, machine, rollouts).run(tau_ff, theta_ref).x_slider
 
+    columns = [CANDIDATES.index(k) for k in prior.names]
+
+    def sensitivity(machine: PlantParams) -> np.ndarray:
+        plant = config_plant(config, machine, rollouts)
+        library = sensitivities.get(plant.structure.key)
+        if library is None:  # CasADi's virtual machine: only the prior's parameters
+            return x_slider_sensitivity(plant, tau_ff, theta_ref, prior.names)[1]
+        return x_slider_sensitivity(plant, tau_ff, theta_ref, CANDIDATES, library)[1][:, columns]
+
     lo, hi = (int(d) for d in settings["delay_ticks"])
     return identify(measured, identification_template(sim, nominal), prior,
-                    list(range(lo, hi + 1)), simulate,
+                    list(range(lo, hi + 1)), simulate, sensitivity,
                     measurement_std(int(sim["plant_extras"]["cpr"]), nominal.l1),
                     int(settings["max_evaluations"]))
 
