@@ -205,6 +205,7 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # a disturbed machine (its delay 3 is the priors' already); the identification's drive
     # solvers of delays 0 and 4 and its 5 rollouts without the encoder (delays 0-4)
     "build_solver": 3 + 3 + 2, "build_rollout": 2 + 2 + 2 + 5,
+    "build_sensitivity": 5,  # the identification's exact sensitivities, a delay each (0-4)
     "hybrid_predict": 6, "hybrid_table": 1,
     "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,
     "prior_shift": 1, "fig_prior_shift": 1, "fleets_summary": 1, "credit_fleets": 1,
