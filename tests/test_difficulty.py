@@ -202,7 +202,11 @@ def test_dry_run_of_the_difficulty_benchmark_plans_each_setting(tmp_path):
     plan = out.stdout
     settings = load_config()["evidence"]["difficulty"]["settings"]
     for name in settings:
-        assert f"results/evidence/difficulty/{name}/benchmark/dataset.csv" in plan
+        if name != "base":
+            assert f"results/evidence/difficulty/{name}/benchmark/dataset.csv" in plan
+    # the neutral setting's runs are the study's own, not run a second time
+    assert "results/evidence/difficulty/base/" not in plan
+    assert "results/benchmark/dataset.csv" in plan
     assert "hotstart_ilc" not in plan  # benchmark runs only
     # a setting with a torque disturbance has a rollout of its own
     assert "rollout_d2_k10_play_lag_enc_dist.so" in plan
@@ -295,6 +299,10 @@ def test_the_calibration_table_reads_the_example_and_the_means_per_candidate():
          "'evidence/calibration/candidates/"),
         (lambda c: c["evidence"]["calibration"].update(chosen="lag_x2"),
          "'evidence/calibration/chosen'"),
+        (lambda c: c["evidence"]["difficulty"].update(benchmark=["base", "no_such_setting"]),
+         "'evidence/difficulty/benchmark/1'"),
+        (lambda c: c["evidence"]["difficulty"].update(benchmark=[]),
+         "evidence/difficulty/benchmark"),
     ],
 )
 def test_a_calibration_the_config_cannot_hold_is_refused_naming_the_key(config_copy, mutate,

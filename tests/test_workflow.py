@@ -178,6 +178,7 @@ def test_copy_predictions_name_their_donors(smoke):
 
 FLEETS = 2  # the smoke config's generated fleets: study roots of their own, solvers shared
 SETTINGS = 40  # the difficulty settings (evidence/difficulty): study roots, benchmark runs only
+NEUTRAL = 1  # of them, base leaves the machines as they are: its root is results/ itself
 # Table I at other difficulties (the smoke config): the calibrated setting all_x1.3 is a study
 # of the config's machines (HARD) with generated fleets 101 and 102 (HARD_FLEETS); its levels
 # base (results/ and evidence/fleets themselves) and all_x1.3 add nothing more.
@@ -194,9 +195,10 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
     "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
-    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS + HARD_FLEETS) + 6,
+    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS) + 6,
     "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS) + 3,
-    "benchmark_dataset": 1 + FLEETS + SETTINGS + HARD_FLEETS, "fleet": SETTINGS,
+    # the fleet file of each setting's root: results/fleet.yaml for base
+    "benchmark_dataset": 1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS, "fleet": SETTINGS,
     "benchmark_difficulty": 1, "calibration": 1, "calibrated_summary": 1,
     "difficulty_summary": 1, "fig_difficulty": 1,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,

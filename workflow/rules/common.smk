@@ -69,6 +69,8 @@ SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 # results/evidence/difficulty/{setting}/: the config's machines as written (or drawn) at that
 # setting's fleet/mismatch and fleet/variation.
 DIFFICULTY = EVIDENCE["difficulty"]["settings"]
+# The benchmark-difficulty table's settings: all, unless evidence/difficulty/benchmark names some.
+BENCHMARK_SETTINGS = EVIDENCE["difficulty"].get("benchmark") or list(DIFFICULTY)
 CALIBRATION = EVIDENCE["calibration"]  # its candidates are difficulty settings
 CALIBRATED = CALIBRATION["chosen"]  # the calibrated fleet's setting, once chosen
 # Table I along the difficulty: the study's machines and generated fleets at each level (a

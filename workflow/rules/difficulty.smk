@@ -10,8 +10,8 @@ rule benchmark_difficulty:
     """The benchmark's iterations and first-iteration violation per difficulty setting and
     system."""
     input:
-        datasets=[f"{difficulty_root(name)}/benchmark/dataset.csv" for name in DIFFICULTY],
-        fleets=[f"{difficulty_root(name)}/fleet.yaml" for name in DIFFICULTY],
+        datasets=[f"{level_root(name)}/benchmark/dataset.csv" for name in BENCHMARK_SETTINGS],
+        fleets=[f"{level_root(name)}/fleet.yaml" for name in BENCHMARK_SETTINGS],
     output:
         csv=report(
             "results/evidence/benchmark_difficulty.csv",
@@ -31,7 +31,7 @@ rule benchmark_difficulty:
         runtime=5,
     params:
         code=library("study.difficulty", "base.runtime"),
-        settings=list(DIFFICULTY),
+        settings=BENCHMARK_SETTINGS,
         budget=config["ilc"]["iterations"],
         example_system=EXAMPLE_SYSTEM,
         example_task=int(EXAMPLE_TASK),
@@ -49,9 +49,7 @@ rule calibration:
     """The calibration's pick among its candidates (the example pair's benchmark iterations
     against the paper's), checked against the config's choice."""
     input:
-        datasets=[
-            f"{difficulty_root(name)}/benchmark/dataset.csv" for name in CALIBRATION["candidates"]
-        ],
+        datasets=[f"{level_root(name)}/benchmark/dataset.csv" for name in CALIBRATION["candidates"]],
     output:
         csv=report(
             "results/evidence/calibration.csv",

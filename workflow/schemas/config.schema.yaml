@@ -435,6 +435,13 @@ properties:
             items: {type: integer, minimum: 0}
             uniqueItems: true
             description: "generated fleets at each level (seeds of fleet/seed)"
+          benchmark:
+            type: [array, "null"]
+            items: {type: string}
+            minItems: 1
+            uniqueItems: true
+            default: null
+            description: "settings of the benchmark-difficulty table (null: every setting)"
           settings:
             type: object
             minProperties: 1

@@ -136,10 +136,11 @@ def check_evidence(config: dict) -> None:
         if name not in ev["difficulty"]["settings"]:
             raise ConfigError(f"config key 'evidence/calibration/candidates/{i}': {name!r} is "
                               "not a setting of evidence/difficulty/settings")
-    for i, name in enumerate(ev["difficulty"]["levels"]):
-        if name not in ev["difficulty"]["settings"]:
-            raise ConfigError(f"config key 'evidence/difficulty/levels/{i}': {name!r} is not a "
-                              "setting of evidence/difficulty/settings")
+    for key in ("levels", "benchmark"):
+        for i, name in enumerate(ev["difficulty"].get(key) or []):
+            if name not in ev["difficulty"]["settings"]:
+                raise ConfigError(f"config key 'evidence/difficulty/{key}/{i}': {name!r} is not "
+                                  "a setting of evidence/difficulty/settings")
     if calibration["chosen"] is not None and calibration["chosen"] not in calibration["candidates"]:
         raise ConfigError(f"config key 'evidence/calibration/chosen': {calibration['chosen']!r} "
                           "is not among evidence/calibration/candidates")
