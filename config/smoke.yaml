@@ -1,6 +1,9 @@
 # Smoke study: the paper's shape (3 machines, the full ILC budget) on 4 tasks that include the
-# example task. Used by the tests and CI; runs end to end in well under 3 minutes:
+# example task, and every axis of the evidence at its smallest. Used by the tests and CI; the
+# study runs end to end in well under 3 minutes, the study and the whole evidence in one call
+# (tests/test_evidence_smoke.py) in about 10:
 #   snakemake --cores 2 --configfile config/smoke.yaml
+#   snakemake --cores 2 all evidence --configfile config/smoke.yaml
 # Snakemake merges this file over config/config.yaml (nested keys are merged, lists replaced), so
 # everything not set here is the paper study's config.
 tasks:
@@ -28,7 +31,8 @@ evidence:
   fraction_splits: 2
   fidelity_machines: 2
   fleets: {seeds: [101, 102]}
-  calibration: {fleet_seeds: [101, 102]}
-  difficulty: {levels: [base, all_x1.3], fleet_seeds: [101]}
+  calibration: {candidates: [base, all_x1.3], fleet_seeds: [101, 102]}
+  difficulty: {levels: [base, all_x1.3], fleet_seeds: [101],
+               benchmark: [base, all_x1.3, rig_variation]}
   reading: {virtual_machines: 3, virtual_tasks: [1, 2], variants: {samples: [80], ensemble: 2},
             chosen: []}

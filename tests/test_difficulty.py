@@ -200,10 +200,13 @@ def test_dry_run_of_the_difficulty_benchmark_plans_each_setting(tmp_path):
     out = snakemake(root, "-n", "evidence_benchmark_difficulty", "--configfile",
                     "config/smoke.yaml")
     plan = out.stdout
-    settings = load_config()["evidence"]["difficulty"]["settings"]
+    settings = load_config("smoke.yaml")["evidence"]["difficulty"]["benchmark"]
+    assert len(settings) == 3 and "base" in settings
     for name in settings:
         if name != "base":
             assert f"results/evidence/difficulty/{name}/benchmark/dataset.csv" in plan
+    # the table's settings only: another setting's machines are not run
+    assert "results/evidence/difficulty/lag_x2/" not in plan
     # the neutral setting's runs are the study's own, not run a second time
     assert "results/evidence/difficulty/base/" not in plan
     assert "results/benchmark/dataset.csv" in plan

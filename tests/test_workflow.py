@@ -177,7 +177,9 @@ def test_copy_predictions_name_their_donors(smoke):
 
 
 FLEETS = 2  # the smoke config's generated fleets: study roots of their own, solvers shared
-SETTINGS = 40  # the difficulty settings (evidence/difficulty): study roots, benchmark runs only
+# the benchmark-difficulty table's settings (the smoke config's evidence/difficulty/benchmark:
+# base, all_x1.3, rig_variation): study roots, benchmark runs only
+SETTINGS = 3
 NEUTRAL = 1  # of them, base leaves the machines as they are: its root is results/ itself
 # Table I at other difficulties (the smoke config): the calibrated setting all_x1.3 is a study
 # of the config's machines (HARD) with generated fleets 101 and 102 (HARD_FLEETS); its levels
@@ -203,10 +205,10 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "difficulty_summary": 1, "fig_difficulty": 1,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
-    # drive solvers and rollouts of delays 1, 2, 3; the difficulty's rollouts of delay 4 and of
-    # a disturbed machine (its delay 3 is the priors' already); the identification's drive
-    # solvers of delays 0 and 4 and its 5 rollouts without the encoder (delays 0-4)
-    "build_solver": 3 + 3 + 2, "build_rollout": 2 + 2 + 2 + 5,
+    # drive solvers and rollouts of delays 1, 2, 3; the difficulty's rollout of a disturbed
+    # machine (rig_variation); the identification's drive solvers of delays 0 and 4 and its 5
+    # rollouts without the encoder (delays 0-4)
+    "build_solver": 3 + 3 + 2, "build_rollout": 2 + 2 + 1 + 5,
     "build_sensitivity": 5,  # the identification's exact sensitivities, a delay each (0-4)
     "hybrid_predict": 6, "hybrid_table": 1,
     "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,

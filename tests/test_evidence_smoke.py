@@ -1,0 +1,115 @@
+"""The study and the whole evidence at smoke scale, in one call from an empty results/: every part
+runs from empty, and each writes the rows and columns its axes of the config ask for."""
+
+from __future__ import annotations
+
+import itertools
+
+import pandas as pd
+import pytest
+
+from conftest import copy_workflow, load_config, snakemake
+
+SMOKE = load_config("smoke.yaml")
+EV = SMOKE["evidence"]
+METRICS = {"iterations_saved", "initial_motion"}
+
+
+@pytest.fixture(scope="module")
+def evidence(tmp_path_factory):
+    """``snakemake --cores 2 all evidence`` of the smoke config, from an empty results/."""
+    root = copy_workflow(tmp_path_factory.mktemp("evidence"))
+    snakemake(root, "all", "evidence", "--cores", "2", "--configfile", "config/smoke.yaml",
+              timeout=3600)
+    out = snakemake(root, "-n", "all", "evidence", "--configfile", "config/smoke.yaml")
+    assert "Nothing to be done" in out.stdout + out.stderr  # one call made all of it
+    return root / "results" / "evidence"
+
+
+def csv(evidence, name: str) -> pd.DataFrame:
+    table = pd.read_csv(evidence / name)
+    assert len(table) > 0, name
+    return table
+
+
+def test_table1_over_the_splits(evidence):
+    t = csv(evidence, "table1_splits.csv")
+    assert set(t["split_seed"]) == set(EV["split_seeds"])
+    assert {"direct", "burner", "oracle", "copy", "transfer"} <= set(t["method"])
+    assert set(t["metric"]) == METRICS
+    assert set(EV["fidelities"]) <= set(t.loc[t["method"] == "burner", "fidelity"])
+    summary = (evidence / "table1_summary.md").read_text()
+    assert "| Direct: iterations saved |" in summary
+
+
+def test_the_precision_curve_the_fidelity_check_and_the_fraction_curve(evidence):
+    curve = csv(evidence, "precision_curve.csv")
+    segments = curve[curve["kind"] == "segment"]
+    assert set(segments["lam"]) == set(EV["precision_lams"])
+    fidelity = csv(evidence, "fidelity_summary.csv")
+    assert set(fidelity["label"]) >= set(EV["fidelities"])
+    assert set(fidelity["machines"]) == {EV["fidelity_machines"]}
+    fraction = csv(evidence, "training_fraction.csv")
+    assert set(fraction["tasks_per_system"]) == set(EV["fraction_tasks"])
+    assert set(fraction["n_splits"]) == {EV["fraction_splits"]}
+    hybrid = csv(evidence, "hybrid.csv")
+    assert set(hybrid["metric"]) == METRICS
+
+
+def test_who_earns_the_saving_over_splits_and_over_fleets(evidence):
+    for name, over, n in (("credit.csv", "split", len(EV["split_seeds"])),
+                          ("fleets_credit.csv", "fleet", len(EV["fleets"]["seeds"]))):
+        credit = csv(evidence, name)
+        assert set(credit["over"]) == {over} and set(credit["n"]) == {n}, name
+    fleets = csv(evidence, "fleets_summary.csv")
+    assert set(fleets["n_splits"]) == {len(EV["fleets"]["seeds"])}
+    shift = csv(evidence, "prior_shift.csv")
+    assert set(shift["setting"]) == {"default", *EV["priors"]}
+    rule = csv(evidence, "rule_sensitivity.csv")
+    grid = set(itertools.product(EV["rule_grid"]["nu_tolerance"],
+                                 EV["rule_grid"]["cost_tolerance"]))
+    assert set(zip(rule["nu_tolerance"], rule["cost_tolerance"], strict=True)) == grid
+    for name in ("consistency_summary.md", "transient_summary.md", "burner_use.md"):
+        assert (evidence / name).read_text().count("|") > 10, name
+
+
+def test_how_hard_the_benchmark_is_and_the_calibration(evidence):
+    bench = csv(evidence, "benchmark_difficulty.csv")
+    assert list(dict.fromkeys(bench["setting"])) == EV["difficulty"]["benchmark"]
+    every = bench[bench["system"] == "all"]
+    assert set(every["pairs"]) == {3 * len(SMOKE["tasks"])}  # the study's machines, each task
+    calibration = csv(evidence, "calibration.csv")
+    assert list(calibration["setting"]) == EV["calibration"]["candidates"]
+    assert calibration["pick"].sum() == 1
+    calibrated = csv(evidence, "calibrated_summary.csv")
+    assert set(calibrated["n_fleets"]) == {len(EV["calibration"]["fleet_seeds"])}
+    along = csv(evidence, "difficulty_summary.csv")
+    assert list(dict.fromkeys(along["level"])) == EV["difficulty"]["levels"]
+    assert set(along["n_fleets"]) == {len(EV["difficulty"]["fleet_seeds"])}
+
+
+def test_reading_the_machine(evidence):
+    reading = evidence / "reading"
+    fits = csv(reading, "identification_summary.csv")
+    machines = fits[fits["group"] == "machines"]
+    assert set(machines["machines"].dropna()) == {3 * (1 + len(EV["fleets"]["seeds"]))}
+    assert {"T_lag", "play", "m3", "delay_ticks"} <= set(fits["parameter"])
+    for name, over, n in (("gap_splits.csv", "split", len(EV["split_seeds"])),
+                          ("gap_fleets.csv", "fleet", len(EV["fleets"]["seeds"]))):
+        gap = csv(reading, name)
+        assert {"identified", "true_model", "oracle", "burner/consistent"} <= set(gap["method"])
+        assert set(gap["over"]) == {over} and set(gap["n"]) == {n}, name
+    virtual = csv(reading, "virtual_validation.csv")
+    assert set(virtual["machines"]) == {EV["reading"]["virtual_machines"]}
+    assert {"identified", "true_model", "param_network",
+            "burner_consistent_informed"} <= set(virtual["method"])
+    fleet_data = csv(reading, "fleet_data.csv")
+    assert set(fleet_data["setting"]) == {"default", *EV["reading"]["fleet_data"]["priors"]}
+    fraction = csv(reading, "consistent_fraction.csv")
+    assert set(fraction["tasks_per_system"]) == set(EV["fraction_tasks"])
+
+
+def test_every_figure_of_the_evidence_is_drawn(evidence):
+    for name in ("table1_intervals", "precision_curve", "training_fraction", "prior_shift",
+                 "fleets_intervals", "difficulty_savings", "reading/gap"):
+        assert (evidence / f"{name}.png").stat().st_size > 10_000, name
