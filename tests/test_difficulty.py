@@ -218,7 +218,8 @@ def test_dry_run_of_the_difficulty_benchmark_plans_each_setting(tmp_path):
 def test_snakemake_names_the_setting_a_machine_cannot_take(tmp_path):
     root = copy_workflow(tmp_path)
     bad = tmp_path / "bad.yaml"
-    bad.write_text("evidence:\n  difficulty:\n    settings:\n"
+    # a setting is checked on the machines where the evidence uses it: here in the table
+    bad.write_text("evidence:\n  difficulty:\n    benchmark: [base, lag_short]\n    settings:\n"
                    "      lag_short: {mismatch: {T_lag: 0.01}}\n")
     out = subprocess.run(["snakemake", "-n", "evidence_benchmark_difficulty", "--configfile",
                           "config/smoke.yaml", str(bad)], cwd=root, capture_output=True,

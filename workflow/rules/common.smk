@@ -243,12 +243,6 @@ def root_config(root):
     return cfg
 
 
-# Every difficulty setting is checked on the config's machines when the workflow is read, planned
-# or not (the benchmark-difficulty table, the calibration and the levels may use a few of them).
-for _setting in DIFFICULTY:
-    root_config(difficulty_root(_setting))
-
-
 # A study folder under a root of its own (a fleet, a difficulty setting, a fleet at a setting).
 ROOT_PREFIX = re.compile(
     r"results/evidence/(fleets/fleet\d+|difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?"
