@@ -347,12 +347,12 @@ def rollout(structure):
     return f"results/solvers/rollout_{structure.key}.so"
 
 
-@functools.lru_cache(maxsize=None)
 def sensitivity(structure):
     """The compiled sensitivities of the fit's run of a plant structure (``build_sensitivity``)."""
     return f"results/solvers/sensitivity_{structure.key}.so"
 
 
+@functools.lru_cache(maxsize=None)
 def root_rollouts(root):
     """The compiled rollout of each machine of a study root, by system id."""
     cfg = root_config(root)
