@@ -227,9 +227,12 @@ network:
 # "mean" is a diagnostic baseline that predicts the training pairs' mean p and theta_ref;
 # "copy" the baseline without learning: the converged p and theta_ref of the most similar
 # training pair; "oracle" the ceiling: each pair's own converged p and theta_ref (it uses the
-# answer, so it is no method of the paper).
+# answer, so it is no method of the paper). The study's answer, which uses no learning and no
+# fleet data: "identified", the control step on the machine as the fit of its burner run reads
+# it, and "twin", the ILC started where the ILC on that machine's digital twin ended (its last
+# p, theta_ref and alpha; docs/commissioning.md does it for a machine of one's own).
 hotstart:
-  methods: [direct, burner, mean, copy, oracle]
+  methods: [direct, burner, mean, copy, oracle, identified, twin]
 
 # ---------------------------------------------------------------------------------------------
 # Evidence (`snakemake --cores 2 evidence`, not in `all`): fixed before any of its hot-start
@@ -393,6 +396,10 @@ evidence:
     # measured after them, the physics head 22 [19, 26], the informed network 10 [6, 14].
     chosen: [burner_consistent_n3000, burner_consistent_n10000, burner_consistent_ensemble5,
              param_network, burner_consistent_informed]
+    # The twin start (evidence_twin): beside the study's machines, the fleets and the virtual
+    # machines, the twin table runs at these difficulty settings (the calibrated one, and the
+    # level with trial-to-trial variation), on the study's machines and the setting's fleets.
+    twin_settings: [all_x1.3, all_x1.3_rig0.25]
     # The fleet's data, given a fair chance (evidence_fleet_data): the consistent network at each
     # weight of the real pairs in `real_weights` (relative to a simulated sample; 0 is the network
     # of the simulated set alone, burner_sim_only; network/real_weight is today's network), and

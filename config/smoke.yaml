@@ -35,4 +35,4 @@ evidence:
   difficulty: {levels: [base, all_x1.3], fleet_seeds: [101],
                benchmark: [base, all_x1.3, rig_variation]}
   reading: {virtual_machines: 3, virtual_tasks: [1, 2], variants: {samples: [80], ensemble: 2},
-            chosen: []}
+            chosen: [], twin_settings: [all_x1.3]}

@@ -1,5 +1,5 @@
 """The library's folders are its architecture: imports go one way, base <- control <- learning
-<- study, and every script, benchmark and test finds what it imports.
+<- study <- commission, and every script, benchmark and test finds what it imports.
 
 The checks parse the code (every import, lazy ones inside functions included) and run nothing.
 """
@@ -18,6 +18,7 @@ ALLOWED = {
     "control": {"base", "control"},
     "learning": {"base", "control", "learning"},
     "study": {"base", "control", "learning", "study"},
+    "commission": {"base", "control", "learning", "study", "commission"},
 }
 
 
@@ -48,12 +49,12 @@ def library_imports(lib: Path):
 
 
 def violations(lib: Path) -> list[str]:
-    """Every import against the layering, and every module outside the four packages."""
+    """Every import against the layering, and every module outside the layers."""
     out = []
     for path in sorted(lib.rglob("*.py")):
         rel = path.relative_to(lib)
         if len(rel.parts) == 1 and rel.name != "__init__.py":
-            out.append(f"{rel}: a module outside base, control, learning and study")
+            out.append(f"{rel}: a module outside the layers {', '.join(ALLOWED)}")
         elif len(rel.parts) > 1 and rel.parts[0] not in ALLOWED:
             out.append(f"{rel}: package {rel.parts[0]!r} is not one of {sorted(ALLOWED)}")
     for path, line, source, target in library_imports(lib):
@@ -83,6 +84,8 @@ LAYERED = {
     "study/pairs.py": "from ..control.model import ModelParams\nfrom ..learning import forest\n",
     "base/runtime.py": "import hotstart.control.model\n",
     "base/keys.py": "from .runtime import x\n",
+    "study/predict.py": "def f():\n    from ..commission.cli import main\n",
+    "commission/cli.py": "from ..study.pairs import pair_config\n",
     "stray.py": "",
 }
 
@@ -92,11 +95,12 @@ def test_the_check_fails_on_an_import_against_the_layers(tmp_path):
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / name).write_text(text)
     assert violations(tmp_path) == [
-        "stray.py: a module outside base, control, learning and study",
+        "stray.py: a module outside the layers base, control, learning, study, commission",
         "base/runtime.py:1: base imports control.model",
         "control/model.py:2: control imports study.pairs.pair_config",
         "control/ocp.py:1: control imports learning.forest.fit_forest",
         "learning/forest.py:1: learning imports study.table1",
+        "study/predict.py:2: study imports commission.cli.main",
     ]
 
 

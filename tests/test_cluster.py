@@ -33,7 +33,7 @@ SCRIPT = ROOT / "tests" / "cluster" / "slurm.sh"
 PROFILE = ["--workflow-profile", "workflow/profiles/slurm"]
 BATCHED = ["--workflow-profile", "workflow/profiles/slurm-batched"]
 SMOKE = ["--configfile", "config/smoke.yaml"]
-ILC_LOG = re.compile(r"results/logs/(?:benchmark|hotstart)_ilc/\S+\.log")
+ILC_LOG = re.compile(r"results/logs/(?:benchmark|hotstart|twin)_ilc/\S+\.log")
 JOB_SPAN = re.compile(r"^job: start (\d+\.\d+) end (\d+\.\d+) \(Unix s\)$", re.M)
 
 
@@ -85,7 +85,7 @@ def run_files(root: Path) -> list[Path]:
 
 def assert_equals_local(root: Path, smoke: Path) -> None:
     runs = run_files(root)
-    assert len(runs) == 12 + 8 * 5  # every benchmark and hot-started run of `all`
+    assert len(runs) == 12 + 8 * 7  # every benchmark and hot-started run of `all`
     for rel in runs:
         assert (root / rel).read_bytes() == (smoke / rel).read_bytes(), rel
     assert (root / "results/table1.csv").read_bytes() == (smoke / "results/table1.csv").read_bytes()
@@ -205,7 +205,8 @@ def test_a_group_jobs_members_run_side_by_side(batched_study):
     root, _, _, _ = batched_study
     groups = [g for g in map(GroupJob.read, (root / "results" / "logs" / "slurm").glob("*.log"))
               if len(g.members) > 1]
-    assert sum(len(g.members) for g in groups) == 12 + 8 * 5, groups  # every ILC job, grouped
+    # every ILC job, grouped: the benchmark's, the twins' and the 7 methods' hot starts
+    assert sum(len(g.members) for g in groups) == 12 + 12 + 8 * 7, groups
     for group in groups:
         spans = sorted(member_span(root, m) for m in group.members)
         overlaps = sum(b[0] < a[1] for a, b in zip(spans, spans[1:], strict=False))
@@ -215,10 +216,9 @@ def test_a_group_jobs_members_run_side_by_side(batched_study):
               f"wall {group.wall:.1f} s, members {busy:.1f} s, members' sum {total:.1f} s")
         assert overlaps >= 1, (group, spans)
         assert busy < total, (group, busy, total)
-        # The job's own Snakemake start and end (about 3 s) outweigh a dozen short members
-        # (0.5 s each when the machine is quiet), not twenty.
-        if len(group.members) >= 16:
-            assert group.wall < total, (group, total)
+        # The group job's wall time against its members' sum is a speed figure (printed above;
+        # benchmarks/cluster_time.py gives a group job's CPU per member), not asserted: the
+        # job's own Snakemake start and end (about 3 s) make it depend on the machine's load.
 
 
 @contextlib.contextmanager

@@ -151,7 +151,8 @@ def predict_code_lists() -> list[tuple[str, ...]]:
 
 def test_predict_code_covers_every_branch_of_the_script():
     lists = predict_code_lists()
-    assert len(lists) == 6  # direct, burner, segment, drive and true models, transfer, others
+    assert len(lists) == 7  # direct, burner, segment, drive and true models, transfer,
+    # the last-iteration starts (twin, twin_no_alpha, oracle_alpha), others
     covered = set().union(*(module_closure(LIBRARY, modules) for modules in lists))
     assert script_imports("predict") <= covered
     direct, burner = (set(module_closure(LIBRARY, m)) for m in lists[:2])

@@ -97,12 +97,24 @@ def test_reading_the_machine(evidence):
     for name, over, n in (("gap_splits.csv", "split", len(EV["split_seeds"])),
                           ("gap_fleets.csv", "fleet", len(EV["fleets"]["seeds"]))):
         gap = csv(reading, name)
-        assert {"identified", "true_model", "oracle", "burner/consistent"} <= set(gap["method"])
+        assert {"identified", "twin", "twin_no_alpha", "oracle_alpha", "true_model", "oracle",
+                "burner/consistent"} <= set(gap["method"])
         assert set(gap["over"]) == {over} and set(gap["n"]) == {n}, name
     virtual = csv(reading, "virtual_validation.csv")
     assert set(virtual["machines"]) == {EV["reading"]["virtual_machines"]}
     assert {"identified", "true_model", "param_network",
             "burner_consistent_informed"} <= set(virtual["method"])
+    twin = csv(reading, "twin.csv")
+    settings = [f"{name}: {part}" for name in EV["reading"]["twin_settings"]
+                for part in ("machines", "fleets")]
+    assert list(dict.fromkeys(twin["scope"])) == ["default split", "fleets", "virtual", "splits",
+                                                   *settings]
+    assert set(twin[twin["scope"] == "splits"]["studies"]) == {len(EV["split_seeds"])}
+    assert set(twin[twin["scope"] == "virtual"]["method"]) == {
+        "true_model", "identified", "twin", "twin_no_alpha", "oracle_alpha"}
+    default = set(twin[twin["scope"] == "default split"]["pairs"])
+    assert set(twin[twin["scope"] == "fleets"]["pairs"]) == {
+        len(EV["fleets"]["seeds"]) * n for n in default}  # a fleet splits as the study does
     fleet_data = csv(reading, "fleet_data.csv")
     assert set(fleet_data["setting"]) == {"default", *EV["reading"]["fleet_data"]["priors"]}
     fraction = csv(reading, "consistent_fraction.csv")

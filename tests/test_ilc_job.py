@@ -8,6 +8,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tomllib
 
 import pytest
 import snakemake as snakemake_package
@@ -44,7 +45,9 @@ def test_a_benchmark_job_refuses_predictions():
 def test_an_installed_package_is_named_without_being_imported():
     assert installed_version("snakemake") == snakemake_package.__version__
     assert installed_version("no_such_package_here") is None
-    assert installed_version("hotstart") is None  # importable, but no installed metadata
+    assert installed_version("docs_check") is None  # importable, but no installed metadata
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert installed_version("hotstart") == project["version"]  # installed by environment.txt
     code = ("import sys; sys.path.insert(0, 'workflow/scripts');"
             "from hotstart.base.runtime import package_versions;"
             "v = package_versions(('snakemake',));"

@@ -88,6 +88,10 @@ def test_a_prior_that_cannot_be_searched_is_refused(kwargs, message):
          "'evidence/reading/identification/sigmas'"),
         (lambda c: c["evidence"]["reading"].update(virtual_machines=0),
          "'evidence/reading/virtual_machines'"),
+        (lambda c: c["evidence"]["reading"].update(twin_settings=["all_x1.3", "lag_x2"]),
+         "'evidence/reading/twin_settings/1'"),  # a setting, but not one the evidence tables
+        (lambda c: c["evidence"]["reading"].update(twin_settings="all_x1.3"),
+         "evidence/reading/twin_settings"),
     ],
 )
 def test_bad_reading_config_names_the_key(config_copy, mutate, key):
@@ -233,16 +237,17 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
 
     counts = job_counts(plan)
     # the study's 3 machines, each of the 2 smoke fleets' 3 and the smoke's 3 virtual machines;
-    # the study's 3 under each of the fleet-data's 2 priors
-    assert counts["identify"] == 3 * 3 + 3 + 2 * 3
-    assert counts["predict_identified"] == 3 + 1 + 2 and counts["gap_table"] == 2
+    # the study's 3 under each of the fleet-data's 2 priors; the twin table's setting all_x1.3:
+    # the study's 3 machines there and its 2 calibrated fleets' 3 each
+    assert counts["identify"] == 3 * 3 + 3 + 2 * 3 + 3 * 3
+    assert counts["predict_identified"] == 3 + 1 + 2 + 3 and counts["gap_table"] == 2
     assert "results/evidence/fleets/fleet101/identified/sys1.json" in plan
-    # the virtual machines: benchmark and 5 starts on their 3 x 2 validation pairs, from the
-    # default split's networks
+    # the virtual machines: benchmark and 8 starts on their 3 x 2 validation pairs (the twin
+    # starts among them), from the default split's networks
     virtual = "results/evidence/reading/virtual"
     assert plan.count(f"output: {virtual}/benchmark/sys") == 6
     # and the 2 network variants and the 2 physics-aware ones
-    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 9
+    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 12
     # the variants: a simulated set of 80 samples in 4 shards of the default set's 20, the
     # ensemble's second member; both from the default split, none at the virtual root
     assert "output: results/simulated/consistent_n80/shard3.npz" in plan

@@ -28,10 +28,15 @@ def test_dry_run_plans_one_job_per_pair(tmp_path):
     # An ILC job runs under the interpreter that runs Snakemake (as a script: job would).
     python = re.search(r"Shell command: (\S+) workflow/scripts/benchmark_ilc\.py --pair", plan)
     assert python and Path(python[1]).is_absolute() and Path(python[1]).exists(), plan[-2000:]
-    assert counts["hotstart_ilc"] == 58 * 5  # direct, burner, mean, copy and oracle
-    assert counts["build_solver"] == 3  # control (RK4 x1 and x2) and correction step
-    assert counts["simulate"] == 4 and counts["predict"] == 5
-    assert counts["build_rollout"] == 2  # the fleet's structure and the simulator's
+    # direct, burner, mean, copy, oracle, identified and twin
+    assert counts["hotstart_ilc"] == 58 * 7
+    # control (RK4 x1 and x2), correction, and the drive-aware step of each delay the fit tries
+    assert counts["build_solver"] == 3 + 5
+    assert counts["simulate"] == 4 and counts["predict"] == 5 + 1  # and the twin's start
+    # the fleet's structure and the simulator's, and the fit's at each of its 5 delays
+    assert counts["build_rollout"] == 2 + 5 and counts["build_sensitivity"] == 5
+    assert counts["identify"] == 3 and counts["predict_identified"] == 1
+    assert counts["twin_ilc"] == 72  # every pair's twin: the starts are shared by the splits
     for rule in ("benchmark_dataset", "split", "train_forest", "train_network", "table1"):
         assert counts[rule] == 1
 
@@ -68,10 +73,11 @@ def test_smoke_table1_and_diagnostics(smoke):
     split = json.loads((smoke / "results" / "split.json").read_text())
     assert len(split["train"]) == 4 and len(split["validation"]) == 8
     table = pd.read_csv(smoke / "results" / "table1.csv", dtype={"system": str})
-    assert set(table["method"]) == {"direct", "burner", "mean", "copy", "oracle"}
+    assert set(table["method"]) == {"direct", "burner", "mean", "copy", "oracle", "identified",
+                                    "twin"}
     assert set(table["metric"]) == {"iterations_saved", "initial_motion"}
     assert set(table["system"]) == {"1", "2", "3", "average", "pooled"}
-    assert len(table) == 5 * 2 * 5
+    assert len(table) == 7 * 2 * 5
     assert np.isfinite(table["value"]).all()
     assert table.loc[table["system"] == "pooled", "n_pairs"].eq(8).all()
     assert table.loc[table["system"] == "1", "n_pairs"].eq(4).all()  # system 1 is all validation
@@ -80,10 +86,11 @@ def test_smoke_table1_and_diagnostics(smoke):
     assert paper["paper"].notna().all()
     assert "Burner-run" in (smoke / "results" / "table1.md").read_text()
     diag = pd.read_csv(smoke / "results" / "predictions.csv")
-    assert len(diag) == 6 * 8  # the benchmark initialization and the five methods
-    assert set(diag["method"]) == {"benchmark", "direct", "burner", "mean", "copy", "oracle"}
+    assert len(diag) == 8 * 8  # the benchmark initialization and the seven methods
+    assert set(diag["method"]) == {"benchmark", "direct", "burner", "mean", "copy", "oracle",
+                                   "identified", "twin"}
     assert np.isfinite(diag[["p_error", "theta_ref_rmse", "first_max_nu"]].to_numpy()).all()
-    for method in ("direct", "burner", "mean", "copy", "oracle"):
+    for method in ("direct", "burner", "mean", "copy", "oracle", "identified", "twin"):
         runs = sorted((smoke / "results" / "hotstart" / method).glob("sys*/task*.json"))
         assert len(runs) == 8
         rec = json.loads(runs[0].read_text())
@@ -191,7 +198,10 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # 10 methods of Table I over splits on the hard study, 9 on each fleet
     # 5 on the virtual set; the fleet's data: 2 starts per split and fleet, 3 per prior
     # and the consistent network of each fraction study
-    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4,
+    # + the twin starts (twin, twin_no_alpha, oracle_alpha) of each root: the study's, each
+    # fleet's, the virtual set's and the twin setting's (all_x1.3: HARD and its fleets)
+    "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4
+    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS),
     # 6 priors, each fleet's two fidelities, the hard study's three
     "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4,  # + 80 samples
     # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
@@ -217,7 +227,11 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # the reading evidence: a fit per machine of the study, of each fleet and of the 3 virtual
     # machines (their root), the gap tables' studies (the splits' and the fleets'), the virtual
     # validation set's 3 burner runs and benchmark runs of its 3 x 2 pairs
-    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2, "predict_identified": 1 + FLEETS + 1 + 2,
+    # machines' fits at the twin setting all_x1.3 (evidence/reading/twin_settings: HARD and its
+    # fleets); the twin's runs on every pair of each root (the virtual set's 6 validation pairs)
+    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS),
+    "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS,
+    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS) + 6, "twin_table": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1,
     # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)
@@ -246,14 +260,18 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
     # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs;
-    # identified on the 10 pairs validated in some split and on each fleet's 8; 9 starts on
+    # identified on the 10 pairs validated in some split and on each fleet's 8; 12 starts on
     # the virtual validation set's 6 pairs; the fleet's data: weight 100 and fine-tuned on
     # each split's and fleet's 8, and under each of 2 priors 4 starts (weights 0 and 100,
     # fine-tuned, identified) on the default split's 8; the consistent network on the fraction
     # studies' (2 splits x (10 + 6)), and burner_sim_only then on all 12 pairs.
+    # The twin table: twin, twin_no_alpha and oracle_alpha on the 10 pairs validated in some
+    # split, each fleet's 8 and the virtual set's 6 (a part of its 12 starts), and with
+    # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
-                                      + 9 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2)
+                                      + 12 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
+                                      + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS))
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

@@ -35,6 +35,7 @@ from hotstart.study.pairs import (  # noqa: E402
     task_numbers,
 )
 from hotstart.study.split import split_document  # noqa: E402
+from hotstart.study.twin import LAST_ITERATION_METHODS  # noqa: E402
 
 validate(config, schema="../schemas/config.schema.yaml")
 RAW_CONFIG = copy.deepcopy(config)  # as written: the difficulty settings start from its machines
@@ -287,7 +288,7 @@ wildcard_constraints:
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified(-[a-z0-9_]+)?"
-    + r"|param_network",
+    + r"|param_network|oracle_alpha|twin(_no_alpha)?",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     root=r"results(/evidence/fleets/fleet\d+"
@@ -547,7 +548,7 @@ LEVEL_METHODS = [
 def is_shared(method):
     """Methods whose starts need no split: one run per pair, shared by every study."""
     return (
-        method in ("oracle", "true_model", "param_network")
+        method in ("oracle", "true_model", "param_network", *LAST_ITERATION_METHODS)
         or method.startswith(("drive_model", "identified"))
         or method.endswith("_sim_only")
     )
@@ -719,6 +720,8 @@ def predict_inputs(wildcards):
         return {
             "benchmark": validation_runs("benchmark", study),
         }
+    if method in LAST_ITERATION_METHODS:
+        return last_iteration_runs(wildcards)
     return root_dataset(wildcards)
 
 
@@ -745,6 +748,8 @@ def predict_code(wildcards):
         return library(
             "study.predict", "study.baselines", "control.ocp", "study.runfile", "base.runtime"
         )
+    if method in LAST_ITERATION_METHODS:
+        return library("study.twin", "study.runfile", "base.runtime")
     return library("study.predict", "learning.training", "study.baselines", "base.runtime")
 
 
@@ -841,6 +846,7 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/fleet_data.md",
     "results/evidence/reading/consistent_fraction.md",
     "results/evidence/reading/gap.png",
+    "results/evidence/reading/twin.md",
 ]
 
 

@@ -11,7 +11,7 @@ rule predict:
         "{study}/benchmarks/predict/{method}.tsv"
     wildcard_constraints:
         method=r"direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|mean|copy|oracle|segment[0-9.]+|transfer"
-        + r"|drive_model(-[a-z0-9_]+)?|true_model",
+        + r"|drive_model(-[a-z0-9_]+)?|true_model|oracle_alpha|twin(_no_alpha)?",
     priority: STAGE_PRIORITY["predictions"]
     conda:
         STUDY_ENV

@@ -137,6 +137,51 @@ rule predict_identified:
         "../scripts/predict_identified.py"
 
 
+rule twin_ilc:
+    """The benchmark ILC run of one pair on its machine's digital twin: the machine as the fit
+    of its burner run reads it, simulated noise-free (the twin start's source)."""
+    input:
+        **ILC_SOLVERS,
+        fit="{root}/identified/sys{system}.json",
+        rollouts=IDENTIFICATION_ROLLOUTS,
+    output:
+        "{root}/twin/sys{system}/task{task}.json",
+    log:
+        "{root}/logs/twin_ilc/sys{system}_task{task}.log",
+    benchmark:
+        "{root}/benchmarks/twin_ilc/sys{system}_task{task}.tsv"
+    priority: STAGE_PRIORITY["predictions"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library(
+            "control.model",
+            "control.tasks",
+            "control.plant",
+            "control.ocp",
+            "control.ilc",
+            "study.pairs",
+            "study.runfile",
+            "study.twin",
+            "study.twin_job",
+            "learning.identify",
+            "base.runtime",
+            "control.codegen",
+            script="twin_ilc",
+        ),
+        pair=twin_pair_json,
+        python=PYTHON,
+        script=f"{SCRIPTS}/twin_ilc.py",
+    shell:  # as benchmark_ilc
+        "{params.python} {params.script:q} --pair {params.pair:q} --fit {input.fit:q}"
+        " --control {input.control:q} --correction {input.correction:q}"
+        " --rollout {input.rollouts:q} --output {output:q} --threads {threads} 2> {log:q}"
+
+
 rule train_network_weighted:
     """The network of a simulated set with the study's real pairs at another weight."""
     input:
@@ -619,6 +664,44 @@ rule fig_gap:
         scope="average",
     script:
         "../scripts/fig_gap.py"
+
+
+rule twin_table:
+    """What the twin start, its p and theta_ref without its alpha and the oracle with its alpha
+    reach against the benchmark: trials to converge, the last J and nu, per scope."""
+    input:
+        unpack(twin_inputs),
+    output:
+        rows="results/evidence/reading/twin_rows.csv",
+        csv=report(
+            "results/evidence/reading/twin.csv",
+            caption="../report/twin.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/twin.md",
+    log:
+        "results/logs/twin_table.log",
+    benchmark:
+        "results/benchmarks/twin_table.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.outcome", "study.table1", "study.runfile"),
+        scopes=twin_studies,
+        captions=TWIN_CAPTIONS,
+        level=EVIDENCE["level"],
+    script:
+        "../scripts/twin_table.py"
+
+
+rule evidence_twin:
+    """Sub-target: the twin start against the benchmark, the oracle and identified."""
+    input:
+        "results/evidence/reading/twin.md",
 
 
 rule evidence_identified:

@@ -15,6 +15,9 @@ VARIANT_METHODS = [  # the network variants, by size of the simulated set, then 
 VIRTUAL_METHODS = [
     "true_model",
     "identified",
+    "twin",
+    "twin_no_alpha",
+    "oracle_alpha",
     burner_method("consistent", FIDELITY),
     *VARIANT_METHODS,
     "param_network",
@@ -80,7 +83,10 @@ READING_METHODS = list(
         [
             "true_model",
             "oracle",
+            "oracle_alpha",
             "identified",
+            "twin",
+            "twin_no_alpha",
             burner_method("consistent", FIDELITY),
             *EVIDENCE["reading"]["chosen"],
             *[m for m in fleet_data_methods() if m != "burner_sim_only"],
@@ -101,6 +107,107 @@ def identified_pairs(wildcards):
     if wildcards.root == VIRTUAL_ROOT:
         return [list(p) for p in validation(VIRTUAL_ROOT)]
     return [[s, t] for s in root_systems(wildcards.root) for t in task_numbers(config)]
+
+
+def twin_pair_json(wildcards):
+    """The pair config of a twin's ILC run as JSON: the pair's, without its machine (the twin
+    knows the machine from its fit alone), with the simulator the fit reads it with."""
+    pc = benchmark_pair(wildcards)
+    del pc["machine"]
+    pc["simulator"] = identification_config(wildcards)["simulator"]
+    return json.dumps(pc, separators=(",", ":"))
+
+
+def last_iteration_runs(wildcards):
+    """The runs a last-iteration start reads, one per pair of its predictions: the twin's runs
+    (twin, twin_no_alpha) or the benchmark's (oracle_alpha)."""
+    root = wildcard_root(wildcards)
+    folder = "benchmark" if wildcards.method == "oracle_alpha" else "twin"
+    return {
+        "runs": [
+            f"{root}/{folder}/sys{s}/task{int(t):02d}.json" for s, t in prediction_pairs(wildcards)
+        ]
+    }
+
+
+# The twin table: the starts that carry the machine's own solution or its twin's, with and
+# without alpha, beside identified and true_model; by scope (its study roots), the virtual
+# validation set without the oracle (its benchmark dataset would need every virtual pair).
+TWIN_METHODS = ["true_model", "identified", "twin", "twin_no_alpha", "oracle", "oracle_alpha"]
+TWIN_SETTINGS = list(EVIDENCE["reading"].get("twin_settings") or [])
+
+
+def setting_fleet_seeds(name):
+    """The generated fleets of a difficulty setting's tables: the calibration's at the
+    calibrated setting, else those along the difficulty."""
+    return (
+        CALIBRATION["fleet_seeds"] if name == CALIBRATED else EVIDENCE["difficulty"]["fleet_seeds"]
+    )
+
+
+TWIN_SCOPES = {  # scope: (caption, study roots)
+    "default split": ("The default split's validation pairs", ["results"]),
+    "fleets": (
+        f"The validation pairs of the {len(FLEET_SEEDS)} generated fleets, pooled",
+        [fleet_root(s) for s in FLEET_SEEDS],
+    ),
+    "virtual": (
+        "The virtual validation set (held-out virtual machines of the consistent simulator)",
+        [VIRTUAL_ROOT],
+    ),
+    "splits": (
+        f"The {len(SPLIT_SEEDS)} splits of the study's machines (their validation pairs)",
+        [study_dir(seed, DEFAULT_K) for seed in SPLIT_SEEDS],
+    ),
+    **{
+        scope: entry
+        for name in TWIN_SETTINGS
+        for scope, entry in (
+            (
+                f"{name}: machines",
+                (f"The study's machines at {name}: the default split", [level_root(name)]),
+            ),
+            (
+                f"{name}: fleets",
+                (
+                    f"The {len(setting_fleet_seeds(name))} generated fleets at {name}, pooled",
+                    [level_fleet_root(name, s) for s in setting_fleet_seeds(name)],
+                ),
+            ),
+        )
+    },
+}
+TWIN_CAPTIONS = {scope: caption for scope, (caption, _) in TWIN_SCOPES.items()}
+
+
+def twin_methods(scope):
+    """The starts of the twin table in a scope."""
+    return [m for m in TWIN_METHODS if scope != "virtual" or m != "oracle"]
+
+
+def twin_inputs(wildcards):
+    """Per scope and study root of the twin table: the benchmark's and each start's runs."""
+    return {
+        f"{i}_{kind}": runs
+        for i, (scope, (_, roots)) in enumerate(TWIN_SCOPES.items())
+        for j, root in enumerate(roots)
+        for kind, runs in (
+            (f"{j}_benchmark", validation_runs("benchmark", root)),
+            (f"{j}_hotstart", study_runs(root, twin_methods(scope))["hotstart"]),
+        )
+    }
+
+
+def twin_studies(wildcards):
+    """Per scope: its study roots' validation pairs, in the order of twin_inputs."""
+    return [
+        {
+            "scope": scope,
+            "methods": twin_methods(scope),
+            "studies": [[list(p) for p in validation(root)] for root in roots],
+        }
+        for scope, (_, roots) in TWIN_SCOPES.items()
+    ]
 
 
 def member_network(wildcards):

@@ -360,7 +360,7 @@ properties:
         type: array
         uniqueItems: true
         minItems: 1
-        items: {enum: [direct, burner, mean, copy, oracle]}
+        items: {enum: [direct, burner, mean, copy, oracle, identified, twin]}
   evidence:
     type: object
     additionalProperties: false
@@ -547,6 +547,11 @@ properties:
             items: {type: string, pattern: "^(burner_consistent_(n[0-9]+|ensemble[0-9]+|informed)|param_network)$"}
             uniqueItems: true
             description: "the variants the virtual validation chose for the evidence"
+          twin_settings:
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            description: "difficulty settings (the calibrated one or levels) at which the twin table also runs"
           fleet_data:
             type: object
             additionalProperties: false

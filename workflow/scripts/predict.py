@@ -59,6 +59,11 @@ elif method in ("mean", "copy", "oracle"):
         else:
             doc = predict.predict_mean(*converged_targets(table, refs, train), pairs)
         doc["training_pairs_not_converged"] = pair_records(dropped)
+elif method in ("twin", "twin_no_alpha", "oracle_alpha"):  # study.twin.LAST_ITERATION_METHODS
+    from hotstart.study.runfile import load
+    from hotstart.study.twin import predict_last_iteration
+
+    doc = predict_last_iteration(method, [load(path) for path in inp.runs], pairs)
 elif method.startswith("drive_model") or method == "true_model":
     from hotstart.control.drive_ocp import DriveControlStep
     from hotstart.control.model import ModelParams

@@ -41,6 +41,7 @@ default-resources:
 groups:
   - build_solver=build
   - build_rollout=build
+  - build_sensitivity=build
   - burner_run=training_data
   - simulate=training_data
   - train_forest=learn
@@ -49,9 +50,11 @@ groups:
   - predict=learn
   - benchmark_ilc=ilc_benchmark
   - hotstart_ilc=ilc_hotstart
+  - twin_ilc=ilc_twin
 group-components:
   - build=20
   - training_data=20
   - learn=20
   - ilc_benchmark=20
   - ilc_hotstart=20
+  - ilc_twin=20

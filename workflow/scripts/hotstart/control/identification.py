@@ -121,7 +121,8 @@ def measurement_std(cpr: int, crank: float) -> float:
 def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: list[int],
              simulate: Callable[[PlantParams], np.ndarray],
              sensitivity: Callable[[PlantParams], np.ndarray], sigma: float,
-             max_evaluations: int = 400) -> Identified:
+             max_evaluations: int = 400,
+             progress: Callable[[int, float], None] | None = None) -> Identified:
     """Fit the parameters of ``prior`` and the delay (each of ``delays``) to ``measured``.
 
     ``simulate``: the run's x_slider on a machine (the known inputs, no quantization);
@@ -129,6 +130,7 @@ def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: 
     ``max_evaluations``: scipy's ``max_nfev`` per delay (runs of the residuals);
     ``template``: the known rest of the machine (PID, play contact, encoder off). A delay whose
     fit fails is kept with its objective; ``success`` is that of the chosen delay.
+    ``progress``: called with each delay and its objective once its fit is done.
     """
     from scipy.optimize import least_squares  # only the fit needs it, not the workflow's plan
 
@@ -165,6 +167,8 @@ def identify(measured: np.ndarray, template: PlantParams, prior: Prior, delays: 
 
     for d in sorted(set(int(v) for v in delays)):
         fits[d] = fit(d, np.zeros(k))
+        if progress is not None:
+            progress(d, float(fits[d].cost))
     best = min(fits, key=lambda d: fits[d].cost)
     res = fits[best]
     jac = res.jac

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .model import ModelParams
-from .ocp import ControlStep, CorrectionStep
+from .ocp import ControlStep, CorrectionStep, WarmStart
 from .plant import Experiment, Plant
 from .tasks import Task, tau_from_p
 
@@ -108,6 +108,94 @@ class ILCRun:
         return [it.nu for it in self.iterations]
 
 
+@dataclass
+class ILCState:
+    """Where an ILC run stands before a trial: what trial ``trial`` applies (``p``, ``theta_ref``,
+    planned with the model correction ``alpha``) and the guesses the next steps start from (the
+    control step's primal-dual solution, the last correction step's duals)."""
+
+    trial: int  # 1-based number of the trial that p and theta_ref are for
+    p: np.ndarray
+    theta_ref: np.ndarray
+    alpha: np.ndarray
+    control_warm: WarmStart
+    correction_warm: WarmStart | None = None
+
+    def to_dict(self) -> dict:
+        """A JSON-ready form (floats as Python floats: ``from_dict`` gives the state back
+        exactly)."""
+        def vec(a):
+            return None if a is None else [float(v) for v in np.asarray(a, dtype=float)]
+
+        def warm(w):
+            return None if w is None else {"x": vec(w.x), "lam_x": vec(w.lam_x),
+                                           "lam_g": vec(w.lam_g)}
+
+        return {"trial": int(self.trial), "p": vec(self.p), "theta_ref": vec(self.theta_ref),
+                "alpha": vec(self.alpha), "control_warm": warm(self.control_warm),
+                "correction_warm": warm(self.correction_warm)}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> ILCState:
+        def vec(a):
+            return None if a is None else np.asarray(a, dtype=float)
+
+        def warm(w):
+            return None if w is None else WarmStart(vec(w["x"]), vec(w["lam_x"]),
+                                                    vec(w["lam_g"]))
+
+        return cls(int(d["trial"]), vec(d["p"]), vec(d["theta_ref"]), vec(d["alpha"]),
+                   warm(d["control_warm"]), warm(d["correction_warm"]))
+
+
+def ilc_start(task: Task, model: ModelParams, control: ControlStep,
+              init: tuple[np.ndarray, np.ndarray] | None = None,
+              alpha0: np.ndarray | None = None) -> tuple[ILCState | None, list[dict]]:
+    """The state before trial 1 and the status of its solves (None when the benchmark's control
+    step fails). ``init``, ``alpha0``: as ``run_ilc``'s."""
+    n = control.n
+    alpha = np.zeros(n) if alpha0 is None else np.array(alpha0, dtype=float)
+    if alpha.shape != (n,):
+        raise ValueError(f"alpha0 has shape {alpha.shape}, the task has {n} samples")
+    if init is not None:
+        p, theta_ref = np.asarray(init[0], dtype=float), np.asarray(init[1], dtype=float)
+        warm = control.warm_start(task, p, theta_ref)  # as the benchmark warm-starts from its own
+        return ILCState(1, p, theta_ref, alpha, warm), []
+    sol = control.solve(task, model, alpha)
+    solves = [{"iteration": 1, "step": "control", **sol.info.to_dict()}]
+    if not sol.info.success:
+        return None, solves
+    return ILCState(1, sol.p, sol.theta_ref, alpha, sol.warm), solves
+
+
+def ilc_next(state: ILCState, measured: Experiment, model: ModelParams, task: Task,
+             control: ControlStep, correction: CorrectionStep,
+             settings: ILCSettings) -> tuple[ILCState | None, list[dict]]:
+    """The state before trial ``state.trial + 1`` from trial ``state.trial``'s measured angle
+    and commanded torque: the model correction step, then the control step with its alpha.
+    Returns the status of both solves; the state is None when one fails after its retry."""
+    i = state.trial + 1
+    sigma = (settings.sigma_theta, settings.sigma_alpha, settings.sigma_dalpha)
+    corr = correction.solve(measured.tau, measured.theta, state.alpha, model, sigma,
+                            state.correction_warm)
+    solves = [{"iteration": i, "step": "correction", **corr.info.to_dict()}]
+    if not corr.info.success:
+        return None, solves
+    sol = control.solve(task, model, corr.alpha, state.control_warm)
+    solves.append({"iteration": i, "step": "control", **sol.info.to_dict()})
+    if not sol.info.success:
+        return None, solves
+    return ILCState(i, sol.p, sol.theta_ref, corr.alpha, sol.warm, corr.warm), solves
+
+
+def measure(measured: Experiment, state: ILCState, task: Task, gamma: float) -> Iteration:
+    """The iteration of trial ``state.trial``: what it applied and its E, nu and J (Eq. 5-8)."""
+    nu = constraint_violation(measured.theta, measured.x_slider, task)
+    e, j = cost(measured.tau, nu, gamma)
+    return Iteration(p=np.asarray(state.p, dtype=float), theta_ref=state.theta_ref,
+                     alpha=state.alpha.copy(), experiment=measured, E=e, nu=nu, J=j)
+
+
 def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
             correction: CorrectionStep, settings: ILCSettings,
             init: tuple[np.ndarray, np.ndarray] | None = None,
@@ -122,45 +210,21 @@ def run_ilc(task: Task, model: ModelParams, plant: Plant, control: ControlStep,
     the run: its status is recorded and ``failed`` is set; the iterations done so far are kept.
     ``seed``: the run's seed; iteration i is the trial [*seed, i] of a machine that varies from
     trial to trial, so every run of a pair (benchmark or hot start) meets the same variation at
-    the same iteration.
+    the same iteration. Each trial is ``ilc_start`` or ``ilc_next``, then the plant, then
+    ``measure``: the steps a rig in the loop takes one at a time.
     """
-    n = control.n
     run = ILCRun()
-    alpha = np.zeros(n) if alpha0 is None else np.array(alpha0, dtype=float)
-    if alpha.shape != (n,):
-        raise ValueError(f"alpha0 has shape {alpha.shape}, the task has {n} samples")
-    warm = None
-    if init is None:
-        sol = control.solve(task, model, alpha)
-        run.solves.append({"iteration": 1, "step": "control", **sol.info.to_dict()})
-        if not sol.info.success:
+    state, solves = ilc_start(task, model, control, init, alpha0)
+    run.solves.extend(solves)
+    for i in range(1, settings.iterations + 1):
+        if state is not None and i > 1:
+            state, solves = ilc_next(state, run.iterations[-1].experiment, model, task, control,
+                                     correction, settings)
+            run.solves.extend(solves)
+        if state is None:
             run.failed = True
             return run
-        p, theta_ref, warm = sol.p, sol.theta_ref, sol.warm
-    else:
-        p, theta_ref = np.asarray(init[0], dtype=float), np.asarray(init[1], dtype=float)
-        warm = control.warm_start(task, p, theta_ref)  # as the benchmark warm-starts from its own
-    sigma = (settings.sigma_theta, settings.sigma_alpha, settings.sigma_dalpha)
-    corr = None
-    for i in range(1, settings.iterations + 1):
-        if i > 1:
-            prev = run.iterations[-1].experiment
-            corr = correction.solve(prev.tau, prev.theta, alpha, model, sigma, corr)
-            run.solves.append({"iteration": i, "step": "correction", **corr.info.to_dict()})
-            if not corr.info.success:
-                run.failed = True
-                return run
-            alpha = corr.alpha
-            sol = control.solve(task, model, alpha, warm)
-            run.solves.append({"iteration": i, "step": "control", **sol.info.to_dict()})
-            if not sol.info.success:
-                run.failed = True
-                return run
-            p, theta_ref, warm = sol.p, sol.theta_ref, sol.warm
         trial = None if seed is None else [*seed, i]
-        exp = plant.run(tau_from_p(p, task, n), theta_ref, trial)
-        nu = constraint_violation(exp.theta, exp.x_slider, task)
-        e, j = cost(exp.tau, nu, settings.gamma)
-        run.iterations.append(Iteration(p=np.asarray(p, dtype=float), theta_ref=theta_ref,
-                                        alpha=alpha.copy(), experiment=exp, E=e, nu=nu, J=j))
+        exp = plant.run(tau_from_p(state.p, task, control.n), state.theta_ref, trial)
+        run.iterations.append(measure(exp, state, task, settings.gamma))
     return run

@@ -274,11 +274,11 @@ class CorrectionStep:
 
     def solve(self, u: np.ndarray, theta_meas: np.ndarray, alpha_prev: np.ndarray,
               params: ModelParams, sigma: tuple[float, float, float],
-              previous: CorrectionSolution | None = None) -> CorrectionSolution:
+              previous: WarmStart | None = None) -> CorrectionSolution:
         """alpha such that P-hat(u + alpha) reproduces ``theta_meas`` (Eq. 3).
 
         The guess is the measured trajectory and ``alpha_prev``, with the duals of ``previous``
-        (the last correction step of the run) when given.
+        (the ``warm`` solution of the run's last correction step) when given.
         """
         n = self.n
         theta_meas = np.asarray(theta_meas, dtype=float)
@@ -286,7 +286,7 @@ class CorrectionStep:
         omega[0] = 0.0
         warm = WarmStart(np.concatenate([np.vstack([theta_meas, omega]).T.ravel(), alpha_prev]))
         if previous is not None:
-            warm.lam_x, warm.lam_g = previous.warm.lam_x, previous.warm.lam_g
+            warm.lam_x, warm.lam_g = previous.lam_x, previous.lam_g
         cold = WarmStart(np.concatenate([linear_guess(n, self.dt).T.ravel(), np.zeros(n)]))
         par = np.concatenate([u, theta_meas, alpha_prev, params.vector(), sigma])
         sol, info = self._solvers.solve([warm, cold], p=par, lbx=self._lbx, ubx=self._ubx,

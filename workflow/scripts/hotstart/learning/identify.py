@@ -11,6 +11,7 @@ are ``virtual``'s.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 import numpy as np
 
@@ -89,13 +90,14 @@ def fit_prior(config: dict) -> Prior:
 
 def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray, np.ndarray],
                    rollouts: dict[str, str] | None = None,
-                   sensitivities: dict[str, str] | None = None) -> Identified:
+                   sensitivities: dict[str, str] | None = None,
+                   progress: Callable[[int, float], None] | None = None) -> Identified:
     """The consistent simulator's parameters of the machine whose burner run is ``measured``.
 
     ``config``: the study config, its ``simulator`` the consistent simulator's (its priors are
     the fit's); ``default``: the burner run's (p, theta_ref); ``rollouts`` and
     ``sensitivities``: compiled rollouts and sensitivity functions (of ``CANDIDATES``) by
-    structure key (``fit_structures``).
+    structure key (``fit_structures``); ``progress``: as ``identify``'s.
     """
     rollouts = rollouts or {}
     sensitivities = sensitivities or {}
@@ -123,7 +125,7 @@ def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray
     return identify(measured, identification_template(sim, nominal), prior,
                     list(range(lo, hi + 1)), simulate, sensitivity,
                     measurement_std(int(sim["plant_extras"]["cpr"]), nominal.l1),
-                    int(settings["max_evaluations"]))
+                    int(settings["max_evaluations"]), progress)
 
 
 def truth(machine: PlantParams, names: tuple[str, ...]) -> dict[str, float]:

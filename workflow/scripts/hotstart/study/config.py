@@ -180,6 +180,11 @@ def check_evidence(config: dict) -> None:
         if name not in variants:
             raise ConfigError(f"config key 'evidence/reading/chosen/{i}': {name!r} is not a "
                               f"variant of evidence/reading/variants ({sorted(variants)})")
+    for i, name in enumerate(ev["reading"].get("twin_settings") or []):
+        if name != calibration["chosen"] and name not in (ev["difficulty"].get("levels") or []):
+            raise ConfigError(f"config key 'evidence/reading/twin_settings/{i}': {name!r} is "
+                              "neither evidence/calibration/chosen nor one of "
+                              "evidence/difficulty/levels")
     fleet_data = ev["reading"]["fleet_data"]
     for i, name in enumerate(fleet_data["priors"]):
         if name not in ev["priors"]:

@@ -116,7 +116,8 @@ def markdown(table: pd.DataFrame, benchmark_not_converged: int) -> str:
     (the CSV keeps every system).
     """
     names = {"direct": "Direct", "burner": "Burner-run", "mean": "Mean (baseline)",
-             "copy": "Copy (baseline)", "oracle": "Oracle (ceiling)"}
+             "copy": "Copy (baseline)", "oracle": "Oracle (ceiling)",
+             "identified": "Identified (no learning)", "twin": "Twin start"}
     labels = {"iterations_saved": "iterations saved", "initial_motion": "initial motion"}
     all_cols = list(table["system"].unique())
     n_systems = sum(c.isdigit() for c in all_cols)
