@@ -136,6 +136,17 @@ fleet:
   # the motor torque [N m] at every tick, a load torque on the motor constant over a trial
   # [N m], a per-trial factor on the Coulomb friction (relative). 0: every trial the same.
   variation: {encoder_std: 0.0, current_std: 0.0, load_std: 0.0, friction_std: 0.0}
+  # Machines the simulator cannot be (docs/method.md, "Machines the simulator cannot be"):
+  # dynamics that neither P-hat, the consistent simulator nor the fit has, the same strength for
+  # every machine; 0 leaves a kind out. stribeck: the motor's friction at rest above its Coulomb
+  # level, relative to it, decaying over stribeck_speed [rad/s]; shaft_hz: the resonance [Hz] of
+  # the motor and a hub (hub_fraction of the motor's inertia, taken from it) on a compliant shaft
+  # of damping ratio shaft_damping_ratio, between the motor and the play; cogging: a cogging
+  # torque [N m] of cogging_periods periods per motor revolution, each machine's phase drawn
+  # from [seed, id, 5, 0]; delay_fraction: a part of a tick added to every drive's delay.
+  unmodelled: {stribeck: 0.0, stribeck_speed: 1.0, shaft_hz: 0.0, hub_fraction: 0.25,
+               shaft_damping_ratio: 0.05, cogging: 0.0, cogging_periods: 24,
+               delay_fraction: 0.0}
   distribution:
     mechanics: {l1: [0.0498, 0.0502], l2: [0.2995, 0.3005], m1: [0.36, 0.46],
                 J1: [0.90e-4, 1.15e-4], m2: [0.54, 0.69], J2: [4.1e-3, 5.1e-3], m3: [0.85, 1.25],
@@ -327,6 +338,21 @@ evidence:
                                    T_lag: 1.3},
                         variation: {encoder_std: 1.0e-4, current_std: 0.05, load_std: 0.05,
                                     friction_std: 0.05}}
+      # Machines the simulator cannot be (fleet/unmodelled; docs/method.md): three strengths of
+      # each kind on the study's machines, written before any run on them; evidence/unmodelled
+      # picks two levels of each from their benchmark runs alone.
+      stribeck_0.5: {unmodelled: {stribeck: 0.5}}
+      stribeck_1: {unmodelled: {stribeck: 1.0}}
+      stribeck_2: {unmodelled: {stribeck: 2.0}}
+      shaft_400hz: {unmodelled: {shaft_hz: 400.0}}
+      shaft_200hz: {unmodelled: {shaft_hz: 200.0}}
+      shaft_100hz: {unmodelled: {shaft_hz: 100.0}}
+      cogging_0.02: {unmodelled: {cogging: 0.02}}
+      cogging_0.05: {unmodelled: {cogging: 0.05}}
+      cogging_0.1: {unmodelled: {cogging: 0.1}}
+      delay_frac0.25: {unmodelled: {delay_fraction: 0.25}}
+      delay_frac0.5: {unmodelled: {delay_fraction: 0.5}}
+      delay_frac0.75: {unmodelled: {delay_fraction: 0.75}}
     # Table I along the difficulty (evidence_difficulty): the study's machines and generated
     # fleets of these seeds at each level (a setting above), chosen from benchmark runs alone
     # (results/evidence/benchmark_difficulty.md) before any hot start on them: half the
@@ -359,6 +385,25 @@ evidence:
     # generated fleets of these seeds at the chosen setting: the seeds of evidence/fleets, so
     # that each fleet's machines are those of its seed there, stretched (paired by fleet).
     fleet_seeds: [101, 102, 103, 104, 105]
+  # Machines the simulator cannot be (evidence_unmodelled_levels; docs/evidence.md, "How hard
+  # the benchmark is"): per kind of fleet/unmodelled, its candidate settings of
+  # evidence/difficulty/settings, weakest first. Rule, written before any run on them: the
+  # strongest candidate on which the benchmark ILC converges on every pair and the candidate
+  # below it (the two weakest when that is the weakest, or when no candidate converges on
+  # every pair). `chosen`: the levels so picked, in this order, copied from
+  # results/evidence/unmodelled_levels.md before any hot start on them; rule unmodelled_levels
+  # refuses a `chosen` that is not the pick.
+  unmodelled:
+    candidates:
+      stribeck: [stribeck_0.5, stribeck_1, stribeck_2]
+      shaft: [shaft_400hz, shaft_200hz, shaft_100hz]
+      cogging: [cogging_0.02, cogging_0.05, cogging_0.1]
+      delay_fraction: [delay_frac0.25, delay_frac0.5, delay_frac0.75]
+    # The benchmark's mean iterations (not converged of 72) on the candidates in turn:
+    # stribeck 3.79 (0), 3.82 (0), 3.81 (0); shaft 3.86 (0), 6.17 (18), 10.21 (45); cogging
+    # 3.85 (0), 3.83 (0), 3.85 (0); delay_fraction 4.03 (0), 4.42 (0), 5.08 (0).
+    chosen: [stribeck_1, stribeck_2, shaft_400hz, shaft_200hz, cogging_0.05, cogging_0.1,
+             delay_frac0.5, delay_frac0.75]
   # Half the way to the true model (evidence_reading; docs/evidence.md, "Reading the machine"):
   # how much of what reading a machine's burner run is worth (true_model) each start gets.
   reading:

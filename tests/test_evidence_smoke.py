@@ -86,6 +86,11 @@ def test_how_hard_the_benchmark_is_and_the_calibration(evidence):
     along = csv(evidence, "difficulty_summary.csv")
     assert list(dict.fromkeys(along["level"])) == EV["difficulty"]["levels"]
     assert set(along["n_fleets"]) == {len(EV["difficulty"]["fleet_seeds"])}
+    levels = csv(evidence, "unmodelled_levels.csv")
+    candidates = EV["unmodelled"]["candidates"]
+    assert list(levels["setting"]) == [n for names in candidates.values() for n in names]
+    assert set(levels["pairs"]) == {3 * len(SMOKE["tasks"])}
+    assert (levels.groupby("kind")["pick"].sum() == 2).all()  # two levels of each kind
 
 
 def test_reading_the_machine(evidence):

@@ -192,6 +192,9 @@ NEUTRAL = 1  # of them, base leaves the machines as they are: its root is result
 # of the config's machines (HARD) with generated fleets 101 and 102 (HARD_FLEETS); its levels
 # base (results/ and evidence/fleets themselves) and all_x1.3 add nothing more.
 HARD, HARD_FLEETS = 1, 2
+# the machines the simulator cannot be (the smoke config's evidence/unmodelled/candidates): two
+# strengths of each of 4 kinds, benchmark runs only, each kind a rollout of its own
+UNMODELLED = 8
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
@@ -207,18 +210,19 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
     "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
-    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS) + 6,
+    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED) + 6,
     "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS) + 3,
     # the fleet file of each setting's root: results/fleet.yaml for base
-    "benchmark_dataset": 1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS, "fleet": SETTINGS,
+    "benchmark_dataset": 1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED,
+    "fleet": SETTINGS + UNMODELLED, "unmodelled_levels": 1,
     "benchmark_difficulty": 1, "calibration": 1, "calibrated_summary": 1,
     "difficulty_summary": 1, "fig_difficulty": 1,
     "table1_splits": 1, "precision_curve": 1, "training_fraction": 1, "fidelity_labels": 1,
     "fig_table1_intervals": 1, "fig_precision_curve": 1, "fig_training_fraction": 1,
     # drive solvers and rollouts of delays 1, 2, 3; the difficulty's rollout of a disturbed
     # machine (rig_variation); the identification's drive solvers of delays 0 and 4 and its 5
-    # rollouts without the encoder (delays 0-4)
-    "build_solver": 3 + 3 + 2, "build_rollout": 2 + 2 + 1 + 5,
+    # rollouts without the encoder (delays 0-4); a rollout of each unmodelled kind
+    "build_solver": 3 + 3 + 2, "build_rollout": 2 + 2 + 1 + 5 + 4,
     "build_sensitivity": 5,  # the identification's exact sensitivities, a delay each (0-4)
     "hybrid_predict": 6, "hybrid_table": 1,
     "consistency": 1, "rule_sensitivity": 1, "burner_use": 1, "credit_splits": 1,

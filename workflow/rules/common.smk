@@ -74,6 +74,7 @@ DIFFICULTY = EVIDENCE["difficulty"]["settings"]
 BENCHMARK_SETTINGS = EVIDENCE["difficulty"].get("benchmark") or list(DIFFICULTY)
 CALIBRATION = EVIDENCE["calibration"]  # its candidates are difficulty settings
 CALIBRATED = CALIBRATION["chosen"]  # the calibrated fleet's setting, once chosen
+UNMODELLED_LEVELS = EVIDENCE["unmodelled"]  # its candidates are difficulty settings
 # Table I along the difficulty: the study's machines and generated fleets at each level (a
 # difficulty setting); generated fleets at a setting have roots
 # results/evidence/difficulty/{setting}/fleets/fleet{seed}.
@@ -912,6 +913,8 @@ localrules:
     evidence_benchmark_difficulty,
     calibration,
     evidence_calibration,
+    unmodelled_levels,
+    evidence_unmodelled_levels,
     calibrated_summary,
     evidence_calibrated,
     difficulty_summary,

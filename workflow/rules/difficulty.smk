@@ -85,6 +85,55 @@ rule evidence_calibration:
         "results/evidence/calibration.md",
 
 
+rule unmodelled_levels:
+    """The levels of each kind of unmodelled dynamics, picked from the candidates' benchmark
+    runs and checked against the config's choice."""
+    input:
+        datasets=[
+            f"{level_root(name)}/benchmark/dataset.csv"
+            for kind in UNMODELLED_LEVELS["candidates"].values()
+            for name in kind
+        ],
+        fleets=[
+            f"{level_root(name)}/fleet.yaml"
+            for kind in UNMODELLED_LEVELS["candidates"].values()
+            for name in kind
+        ],
+    output:
+        csv=report(
+            "results/evidence/unmodelled_levels.csv",
+            caption="../report/unmodelled_levels.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/unmodelled_levels.md",
+    log:
+        "results/logs/unmodelled_levels.log",
+    benchmark:
+        "results/benchmarks/unmodelled_levels.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.difficulty", "base.runtime"),
+        candidates=UNMODELLED_LEVELS["candidates"],
+        chosen=UNMODELLED_LEVELS["chosen"] or [],
+        budget=config["ilc"]["iterations"],
+        example_system=EXAMPLE_SYSTEM,
+        example_task=int(EXAMPLE_TASK),
+    script:
+        "../scripts/unmodelled_levels.py"
+
+
+rule evidence_unmodelled_levels:
+    """Sub-target: the levels of the machines the simulator cannot be, from benchmark runs
+    alone."""
+    input:
+        "results/evidence/unmodelled_levels.md",
+
+
 rule calibrated_summary:
     """Table I at the calibrated difficulty: the study's machines beside the paper's values,
     and over the generated fleets drawn from the calibrated spread."""

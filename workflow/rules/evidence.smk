@@ -304,5 +304,6 @@ rule evidence:
         "results/evidence/rule_sensitivity.md",
         "results/evidence/benchmark_difficulty.md",
         "results/evidence/calibration.md",
+        "results/evidence/unmodelled_levels.md",
         hardness_outputs(),
         READING_OUTPUTS,

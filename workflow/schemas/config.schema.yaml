@@ -92,6 +92,19 @@ $defs:
       current_std: {$ref: "#/$defs/nonnegative", description: "white motor-torque noise per tick [N m]"}
       load_std: {$ref: "#/$defs/nonnegative", description: "load torque, constant over a trial [N m]"}
       friction_std: {$ref: "#/$defs/nonnegative", description: "relative per-trial factor on Coulomb friction"}
+  unmodelled:
+    type: object
+    additionalProperties: false
+    description: "dynamics neither P-hat, the simulators nor the fit has (0: absent; docs/method.md)"
+    properties:
+      stribeck: {$ref: "#/$defs/nonnegative", description: "motor friction at rest above its Coulomb level, relative to it"}
+      stribeck_speed: {$ref: "#/$defs/positive", description: "speed over which the Stribeck excess decays [rad/s]"}
+      shaft_hz: {$ref: "#/$defs/nonnegative", description: "torsional resonance of motor and hub on a compliant shaft [Hz] (0: rigid)"}
+      hub_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "the hub's share of the motor's inertia"}
+      shaft_damping_ratio: {$ref: "#/$defs/nonnegative", description: "the shaft mode's damping ratio"}
+      cogging: {$ref: "#/$defs/nonnegative", description: "cogging torque amplitude [N m]"}
+      cogging_periods: {type: integer, minimum: 1, description: "cogging periods per motor revolution"}
+      delay_fraction: {type: number, minimum: 0, exclusiveMaximum: 1, description: "part of a tick added to every drive's delay"}
   system:
     type: object
     additionalProperties: false
@@ -148,6 +161,20 @@ $defs:
           current_std: {$ref: "#/$defs/nonnegative", description: "white motor-torque noise per tick [N m]"}
           load_std: {$ref: "#/$defs/nonnegative", description: "load torque, constant over a trial [N m]"}
           friction_std: {$ref: "#/$defs/nonnegative", description: "relative per-trial factor on Coulomb friction"}
+      unmodelled:
+        type: object
+        additionalProperties: false
+        description: "the machine's unmodelled dynamics (optional; none if absent; control/plant.py)"
+        properties:
+          stribeck_torque: {$ref: "#/$defs/nonnegative", description: "motor friction at rest above Coulomb [N m]"}
+          stribeck_speed: {$ref: "#/$defs/positive", description: "[rad/s]"}
+          shaft_stiffness: {$ref: "#/$defs/nonnegative", description: "motor-hub shaft [N m/rad]"}
+          shaft_damping: {$ref: "#/$defs/nonnegative", description: "[N m s/rad]"}
+          hub_inertia: {$ref: "#/$defs/nonnegative", description: "[kg m^2]"}
+          cogging_torque: {$ref: "#/$defs/nonnegative", description: "[N m]"}
+          cogging_periods: {type: integer, minimum: 0, description: "per motor revolution"}
+          cogging_phase: {type: number, description: "[rad]"}
+          delay_fraction: {type: number, minimum: 0, exclusiveMaximum: 1, description: "of a tick"}
 required: [seed, N, dt, example_task, example_system, tasks, model, ilc, simulation, systems,
            fleet, split, forest, simulator, network, hotstart, evidence]
 properties:
@@ -231,6 +258,9 @@ properties:
         allOf: [{$ref: "#/$defs/variation"}]
         required: [encoder_std, current_std, load_std, friction_std]
         description: "trial-to-trial variation of every machine (0: every trial the same)"
+      unmodelled:
+        allOf: [{$ref: "#/$defs/unmodelled"}]
+        description: "dynamics no model of the study has, for every machine (optional; 0: none)"
       distribution:
         type: object
         additionalProperties: false
@@ -366,7 +396,7 @@ properties:
     additionalProperties: false
     required: [split_seeds, fidelities, precision_lams, fraction_tasks, fraction_splits,
                fidelity_machines, level, credit_methods, priors, fleets, rule_grid, bootstrap,
-               difficulty, calibration, reading]
+               difficulty, calibration, unmodelled, reading]
     properties:
       split_seeds:
         type: array
@@ -446,13 +476,14 @@ properties:
             type: object
             minProperties: 1
             propertyNames: {pattern: "^[a-z0-9][a-z0-9_.+-]*$"}
-            description: "fleet/mismatch and fleet/variation per setting (unset keys neutral)"
+            description: "fleet/mismatch, fleet/variation and fleet/unmodelled per setting (unset keys neutral)"
             additionalProperties:
               type: object
               additionalProperties: false
               properties:
                 mismatch: {$ref: "#/$defs/mismatch"}
                 variation: {$ref: "#/$defs/variation"}
+                unmodelled: {$ref: "#/$defs/unmodelled"}
       calibration:
         type: object
         additionalProperties: false
@@ -477,6 +508,26 @@ properties:
             items: {type: integer, minimum: 0}
             uniqueItems: true
             description: "generated fleets at the chosen setting (seeds of fleet/seed)"
+      unmodelled:
+        type: object
+        additionalProperties: false
+        required: [candidates, chosen]
+        description: "the levels of the machines the simulator cannot be (docs/evidence.md)"
+        properties:
+          candidates:
+            type: object
+            minProperties: 1
+            description: "per kind of fleet/unmodelled, difficulty settings, weakest first"
+            additionalProperties:
+              type: array
+              items: {type: string}
+              minItems: 2
+              uniqueItems: true
+          chosen:
+            type: [array, "null"]
+            items: {type: string}
+            uniqueItems: true
+            description: "the rule's pick, written from results/evidence/unmodelled_levels.md"
       rule_grid:
         type: object
         additionalProperties: false

@@ -23,6 +23,13 @@ torque on the motor shaft that is constant over a trial and drawn anew for each,
 the Coulomb friction drawn anew for each trial. Current noise and load act on the motor shaft,
 on the drive's side of the play. A trial draws them from its own seed
 (``Plant.run``), each kind from its own stream, so turning one on leaves the others' draws alone.
+
+Unmodelled dynamics (``UNMODELLED``, all zero by default: the machine is then exactly the one
+above), which neither P-hat, the consistent simulator nor the identification's fit has: a
+Stribeck peak on the motor's Coulomb friction, a compliant shaft with a hub inertia between the
+motor and the play (a torsional resonance), cogging of the motor and a delay of a fraction of a
+tick besides the whole ticks (the drive sees the command linearly interpolated between two
+ticks). docs/method.md, "Machines the simulator cannot be", gives their equations and sources.
 """
 
 from __future__ import annotations
@@ -40,6 +47,10 @@ from .model import ModelParams, crank_torque, x_slider_np
 DRIVE_KEYS = ("play", "k_play", "c_play", "T_lag", "Kp", "Ki", "Kd", "cpr", "noise_std")
 # The kinds of trial-to-trial variation, in the order of their streams (``Plant.run``).
 VARIATION = ("noise_std", "current_std", "load_std", "friction_std")
+# The unmodelled dynamics' parameters, appended to the parameter vector only when one is set.
+UNMODELLED = ("stribeck_torque", "stribeck_speed", "shaft_stiffness", "shaft_damping",
+              "hub_inertia", "cogging_torque", "cogging_periods", "cogging_phase",
+              "delay_fraction")
 
 
 @dataclass(frozen=True)
@@ -52,6 +63,14 @@ class PlantParams:
     ``current_std`` on the motor torque [N m], per tick; ``load_std`` [N m], the standard
     deviation of a load torque constant over a trial; ``friction_std``, the relative standard
     deviation of a per-trial factor on both Coulomb frictions.
+
+    The unmodelled dynamics (``UNMODELLED``; 0: absent): ``stribeck_torque`` [N m], the motor
+    friction's excess at rest over its Coulomb level, decaying over ``stribeck_speed`` [rad/s];
+    ``shaft_stiffness`` [N m/rad] and ``shaft_damping`` [N m s/rad] of the shaft between the
+    motor and a hub of inertia ``hub_inertia`` [kg m^2] on the drive's side of the play;
+    ``cogging_torque`` [N m], the amplitude of a torque on the motor of ``cogging_periods``
+    periods per revolution at phase ``cogging_phase`` [rad]; ``delay_fraction``, the part of a
+    tick the drive's delay has besides its whole ticks, in [0, 1).
     """
 
     model: ModelParams
@@ -68,6 +87,32 @@ class PlantParams:
     current_std: float = 0.0
     load_std: float = 0.0
     friction_std: float = 0.0
+    stribeck_torque: float = 0.0
+    stribeck_speed: float = 1.0
+    shaft_stiffness: float = 0.0
+    shaft_damping: float = 0.0
+    hub_inertia: float = 0.0
+    cogging_torque: float = 0.0
+    cogging_periods: int = 0
+    cogging_phase: float = 0.0
+    delay_fraction: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not 0 <= self.delay_fraction < 1:
+            raise ValueError(f"delay_fraction must be in [0, 1), not {self.delay_fraction}")
+        if self.shaft_stiffness > 0 and (self.hub_inertia <= 0 or self.play <= 0):
+            raise ValueError("a compliant shaft (shaft_stiffness > 0) needs a hub_inertia > 0 "
+                             "and play > 0 (the hub is the play's drive side)")
+        if self.stribeck_torque > 0 and self.stribeck_speed <= 0:
+            raise ValueError(f"stribeck_speed must be > 0, not {self.stribeck_speed}")
+        if self.cogging_torque > 0 and self.cogging_periods < 1:
+            raise ValueError("cogging (cogging_torque > 0) needs cogging_periods >= 1")
+
+    @property
+    def unmodelled(self) -> bool:
+        """Whether the machine has any of the unmodelled dynamics (``UNMODELLED``)."""
+        return (self.stribeck_torque > 0 or self.shaft_stiffness > 0 or self.cogging_torque > 0
+                or self.delay_fraction > 0)
 
     @property
     def varies(self) -> bool:
@@ -82,7 +127,8 @@ class PlantParams:
     @classmethod
     def from_config(cls, d: dict) -> PlantParams:
         """Build from a ``systems`` entry of the config (mechanics, friction, drive, ...; the
-        optional ``variation`` part: current_std, load_std, friction_std)."""
+        optional ``variation`` part: current_std, load_std, friction_std; the optional
+        ``unmodelled`` part: ``UNMODELLED``'s keys)."""
         mech = dict(d["mechanics"])
         mech.update(d["friction"])
         mech["k_t"] = d["drive"]["k_t"]
@@ -99,15 +145,20 @@ class PlantParams:
             cpr=int(d["encoder"]["cpr"]),
             noise_std=float(d["encoder"]["noise_std"]),
             **{k: float(v) for k, v in d.get("variation", {}).items()},
+            **{k: int(v) if k == "cogging_periods" else float(v)
+               for k, v in d.get("unmodelled", {}).items()},
         )
 
     def vector(self) -> np.ndarray:
-        """Numeric parameters in the order the rollout Function takes them."""
+        """Numeric parameters in the order the rollout Function takes them (``UNMODELLED``'s
+        last, for a machine that has them)."""
         drive = [float(getattr(self, k)) for k in DRIVE_KEYS]
-        return np.concatenate([self.model.vector(), drive])
+        extra = [float(getattr(self, k)) for k in UNMODELLED] if self.unmodelled else []
+        return np.concatenate([self.model.vector(), drive, extra])
 
     def to_dict(self) -> dict:
-        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "model"}
+        skip = {"model"} if self.unmodelled else {"model", *UNMODELLED}
+        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in skip}
         out["model"] = self.model.to_dict()
         return out
 
@@ -125,36 +176,65 @@ class Experiment:
     ticks: dict
 
 
-def _continuous(play: bool, lag: bool, disturbed: bool = False) -> ca.Function:
+def _parameter_count(extras: bool) -> int:
+    """Length of the rollout's parameter vector (``PlantParams.vector``)."""
+    return len(ModelParams.names()) + len(DRIVE_KEYS) + (len(UNMODELLED) if extras else 0)
+
+
+def _continuous(play: bool, lag: bool, disturbed: bool = False, stribeck: bool = False,
+                shaft: bool = False, cogging: bool = False, extras: bool = False) -> ca.Function:
     """ODE of the mechanics (two bodies with play, or one rigid body) and the drive lag.
 
-    State: [theta_m, omega_m, theta_c, omega_c] with play, else [theta, omega]; then tau_m if the
-    drive has a lag (else the drive's torque is k_t u at once). ``disturbed``: a last input, a
-    torque on the motor shaft besides the drive's (current noise and load).
+    State: [theta_m, omega_m, theta_c, omega_c] with play, else [theta, omega]; then the hub's
+    [theta_h, omega_h] with a compliant ``shaft``; then tau_m if the drive has a lag (else the
+    drive's torque is k_t u at once). ``disturbed``: a last input, a torque on the motor shaft
+    besides the drive's (current noise and load). ``stribeck``, ``shaft``, ``cogging``: the
+    unmodelled dynamics of ``PlantParams``; ``extras``: the parameter vector carries
+    ``UNMODELLED`` (set whenever one of them, or a fractional delay, is on).
     """
     n_model = len(ModelParams.names())
-    nx = (4 if play else 2) + (1 if lag else 0)
+    nx = (4 if play else 2) + (2 if shaft else 0) + (1 if lag else 0)
     z = ca.SX.sym("z", nx)
     u = ca.SX.sym("u")  # torque command reaching the drive
-    pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
+    pp = ca.SX.sym("pp", _parameter_count(extras or stribeck or shaft or cogging))
     w = ca.SX.sym("w") if disturbed else None
     mp = pp[:n_model]
     q = {k: mp[i] for i, k in enumerate(ModelParams.names())}
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
+    x = {k: pp[n_model + len(DRIVE_KEYS) + i] for i, k in enumerate(UNMODELLED)} if (
+        pp.numel() > n_model + len(DRIVE_KEYS)) else {}
     tau_m = z[nx - 1] if lag else q["k_t"] * u
     theta_m, omega_m = z[0], z[1]
     motor = tau_m - q["b_m"] * omega_m - q["tau_c"] * ca.tanh(omega_m / q["eps_omega"])
+    if stribeck:  # friction above its Coulomb level near rest (Stribeck), same regularization
+        motor = motor - x["stribeck_torque"] * ca.exp(-(omega_m / x["stribeck_speed"]) ** 2) \
+            * ca.tanh(omega_m / q["eps_omega"])
+    if cogging:  # a torque periodic in the motor angle, whatever the current
+        motor = motor - x["cogging_torque"] * ca.sin(x["cogging_periods"] * theta_m
+                                                     + x["cogging_phase"])
     if disturbed:
         motor = motor + w
     if play:
         theta_c, omega_c = z[2], z[3]
-        gap = theta_m - theta_c
+        if shaft:  # the play sits between the hub and the crank; the shaft twists
+            theta_h, omega_h = z[4], z[5]
+            tau_s = (x["shaft_stiffness"] * (theta_m - theta_h)
+                     + x["shaft_damping"] * (omega_m - omega_h))
+        else:
+            theta_h, omega_h = theta_m, omega_m
+        gap = theta_h - theta_c
         half = 0.5 * d["play"]
         depth = gap - ca.fmin(ca.fmax(gap, -half), half)
-        raw = d["k_play"] * depth + d["c_play"] * (omega_m - omega_c)
+        raw = d["k_play"] * depth + d["c_play"] * (omega_h - omega_c)
         tau_b = ca.if_else(depth > 0, ca.fmax(raw, 0), ca.if_else(depth < 0, ca.fmin(raw, 0), 0))
         j_c, torque = crank_torque(theta_c, omega_c, q)
-        rates = [omega_m, (motor - tau_b) / q["Jm"], omega_c, (tau_b + torque) / j_c]
+        if shaft:
+            rates = [omega_m, (motor - tau_s) / q["Jm"], omega_c, (tau_b + torque) / j_c,
+                     omega_h, (tau_s - tau_b) / x["hub_inertia"]]
+        else:
+            rates = [omega_m, (motor - tau_b) / q["Jm"], omega_c, (tau_b + torque) / j_c]
+    elif shaft:
+        raise ValueError("a compliant shaft needs the play's two bodies (play)")
     else:
         j_c, torque = crank_torque(theta_m, omega_m, q)
         rates = [omega_m, (motor + torque) / (q["Jm"] + j_c)]
@@ -165,21 +245,28 @@ def _continuous(play: bool, lag: bool, disturbed: bool = False) -> ca.Function:
 
 
 def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = True,
-                  lag: bool = True, quantize: bool = True, disturbed: bool = False) -> ca.Function:
+                  lag: bool = True, quantize: bool = True, disturbed: bool = False,
+                  stribeck: bool = False, shaft: bool = False, cogging: bool = False,
+                  frac: bool = False) -> ca.Function:
     """One controller tick: encoder, PID, delay line, then the plant over ``tick`` seconds.
 
     The structure flags drop a non-ideality from the model altogether (the simulator of the
     burner-run approach has neither play, lag nor quantization); ``disturbed`` adds a fourth
-    input, a torque on the motor shaft held over the tick.
+    input, a torque on the motor shaft held over the tick. ``stribeck``, ``shaft``,
+    ``cogging`` and ``frac`` add the unmodelled dynamics (``PlantParams``); with ``frac`` the
+    delay line holds one command more and the drive sees
+    (1 - delay_fraction) u[k - delay_ticks] + delay_fraction u[k - delay_ticks - 1].
     """
     n_model = len(ModelParams.names())
-    ode = _continuous(play, lag, disturbed)
+    extras = stribeck or shaft or cogging or frac
+    ode = _continuous(play, lag, disturbed, stribeck, shaft, cogging, extras)
     nx = ode.size1_in(0)
-    nz = nx + 2 + delay_ticks  # continuous, PID integral, previous error, delay line
+    n_line = delay_ticks + int(frac)
+    nz = nx + 2 + n_line  # continuous, PID integral, previous error, delay line
     z = ca.SX.sym("z", nz)
     inp = ca.SX.sym("in", 4 if disturbed else 3)  # tau_ff, theta_ref, angle noise[, torque]
     extra = [inp[3]] if disturbed else []
-    pp = ca.SX.sym("pp", n_model + len(DRIVE_KEYS))
+    pp = ca.SX.sym("pp", _parameter_count(extras))
     d = {k: pp[n_model + i] for i, k in enumerate(DRIVE_KEYS)}
     if quantize:
         # cpr counts per revolution after decoding; the reading rounds to the nearest count.
@@ -190,7 +277,12 @@ def tick_function(delay_ticks: int, tick: float, substeps: int, play: bool = Tru
     err = inp[1] - theta_enc
     e_int = z[nx] + err * tick
     u_cmd = inp[0] + d["Kp"] * err + d["Ki"] * e_int + d["Kd"] * (err - z[nx + 1]) / tick
-    if delay_ticks:
+    if frac:  # line z[nx + 2 + j]: the command n_line - j ticks ago
+        fraction = pp[n_model + len(DRIVE_KEYS) + UNMODELLED.index("delay_fraction")]
+        whole = z[nx + 3] if delay_ticks else u_cmd
+        u_drive = (1 - fraction) * whole + fraction * z[nx + 2]
+        line = ca.vertcat(z[nx + 3:], u_cmd)
+    elif delay_ticks:
         u_drive = z[nx + 2]
         line = ca.vertcat(z[nx + 3:], u_cmd)
     else:
@@ -216,7 +308,8 @@ class Structure:
     """What a rollout's code depends on besides the horizon: the parameters are call-time inputs.
 
     ``key`` names it in file names, e.g. ``d2_k10_play_lag_enc`` (``rigid`` without the three;
-    ``_dist`` when a torque disturbance acts).
+    ``_dist`` when a torque disturbance acts; ``_strib``, ``_shaft``, ``_cog``, ``_frac`` for
+    the unmodelled dynamics).
     """
 
     delay_ticks: int
@@ -225,20 +318,29 @@ class Structure:
     lag: bool
     quantize: bool
     disturbed: bool = False
+    stribeck: bool = False
+    shaft: bool = False
+    cogging: bool = False
+    frac: bool = False
 
-    FLAGS = ("play", "lag", "enc", "dist")
+    FLAGS = ("play", "lag", "enc", "dist", "strib", "shaft", "cog", "frac")
+
+    def _flags(self) -> tuple[bool, ...]:
+        return (self.play, self.lag, self.quantize, self.disturbed, self.stribeck, self.shaft,
+                self.cogging, self.frac)
 
     @property
     def key(self) -> str:
-        flags = [f for f, on in zip(self.FLAGS, (self.play, self.lag, self.quantize,
-                                                 self.disturbed), strict=True) if on]
+        flags = [f for f, on in zip(self.FLAGS, self._flags(), strict=True) if on]
         return f"d{self.delay_ticks}_k{self.substeps}_{'_'.join(flags) or 'rigid'}"
 
     @property
     def state_size(self) -> int:
-        """Rollout state: mechanics (2, or 4 with play), drive torque if lagged, PID integral and
-        previous error, and the delay line."""
-        return (4 if self.play else 2) + int(self.lag) + 2 + self.delay_ticks
+        """Rollout state: mechanics (2, or 4 with play; 2 more with a shaft), drive torque if
+        lagged, PID integral and previous error, and the delay line (one longer with a
+        fractional delay)."""
+        return ((4 if self.play else 2) + 2 * int(self.shaft) + int(self.lag) + 2
+                + self.delay_ticks + int(self.frac))
 
     @classmethod
     def from_key(cls, key: str) -> Structure:
@@ -250,8 +352,7 @@ class Structure:
             flags = set(parts[2:]) - {"rigid"}
             if flags - set(cls.FLAGS) or not parts[2:]:
                 raise ValueError
-            return cls(int(parts[0][1:]), int(parts[1][1:]), "play" in flags, "lag" in flags,
-                       "enc" in flags, "dist" in flags)
+            return cls(int(parts[0][1:]), int(parts[1][1:]), *(f in flags for f in cls.FLAGS))
         except (IndexError, ValueError):
             raise ValueError(
                 f"not a plant structure key: {key!r} (e.g. 'd2_k10_play_lag_enc')") from None
@@ -260,7 +361,9 @@ class Structure:
     def of(cls, params: PlantParams, substeps: int) -> Structure:
         """The structure of machine ``params`` simulated with ``substeps`` RK4 steps per tick."""
         return cls(int(params.delay_ticks), int(substeps), params.play > 0, params.T_lag > 0,
-                   params.cpr > 0, params.disturbed)
+                   params.cpr > 0, params.disturbed, params.stribeck_torque > 0,
+                   params.shaft_stiffness > 0, params.cogging_torque > 0,
+                   params.delay_fraction > 0)
 
 
 @functools.lru_cache(maxsize=16)
@@ -272,7 +375,8 @@ def rollout_function(structure: Structure, tick: float, n_ticks: int) -> ca.Func
     """
     s = structure
     return tick_function(s.delay_ticks, tick, s.substeps, s.play, s.lag, s.quantize,
-                         s.disturbed).mapaccum("rollout", n_ticks)
+                         s.disturbed, s.stribeck, s.shaft, s.cogging,
+                         s.frac).mapaccum("rollout", n_ticks)
 
 
 def compile_rollout(structure: Structure, library: str, tick: float, n_ticks: int,
@@ -317,16 +421,19 @@ class Plant:
         self._pv = params.vector()
 
     def initial_state(self, theta_ref0: float = np.pi) -> np.ndarray:
-        """At rest at theta = pi, the crank resting on the play under gravity (gap = -play/2).
+        """At rest at theta = pi, the crank resting on the play under gravity (gap = -play/2),
+        a compliant shaft untwisted.
 
         The PID's previous error starts at the first error, so a reference that does not start
         exactly at pi gives no derivative kick.
         """
         z0 = np.zeros(self._nz)
         z0[0] = np.pi
-        nx = self._nz - 2 - self.params.delay_ticks
+        nx = self._nz - 2 - self.params.delay_ticks - int(self.structure.frac)
         if self._play:
             z0[2] = np.pi + 0.5 * self.params.play
+        if self.structure.shaft:
+            z0[4] = np.pi
         z0[nx + 1] = theta_ref0 - np.pi  # pi is on the encoder grid for any even cpr
         return z0
 

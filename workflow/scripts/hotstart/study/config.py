@@ -141,6 +141,17 @@ def check_evidence(config: dict) -> None:
             if name not in ev["difficulty"]["settings"]:
                 raise ConfigError(f"config key 'evidence/difficulty/{key}/{i}': {name!r} is not "
                                   "a setting of evidence/difficulty/settings")
+    unmodelled = ev["unmodelled"]
+    for kind, names in unmodelled["candidates"].items():
+        for i, name in enumerate(names):
+            if name not in ev["difficulty"]["settings"]:
+                raise ConfigError(f"config key 'evidence/unmodelled/candidates/{kind}/{i}': "
+                                  f"{name!r} is not a setting of evidence/difficulty/settings")
+    every = [n for names in unmodelled["candidates"].values() for n in names]
+    for i, name in enumerate(unmodelled["chosen"] or []):
+        if name not in every:
+            raise ConfigError(f"config key 'evidence/unmodelled/chosen/{i}': {name!r} is not "
+                              "among evidence/unmodelled/candidates")
     if calibration["chosen"] is not None and calibration["chosen"] not in calibration["candidates"]:
         raise ConfigError(f"config key 'evidence/calibration/chosen': {calibration['chosen']!r} "
                           "is not among evidence/calibration/candidates")

@@ -1,10 +1,12 @@
 """How hard the benchmark is: the study's machines at settings of their mismatch and variation,
 and what the benchmark ILC needs on them.
 
-A setting (config ``evidence/difficulty/settings/<name>``) gives ``mismatch`` and ``variation``
-keys; a key it does not set is neutral (a scale of 1, no extra delay, no variation), not the
-config's own value, so a setting means the same whatever the config's fleet is. The simulator's
-priors follow the setting's product spread, their centre and width scaled with it.
+A setting (config ``evidence/difficulty/settings/<name>``) gives ``mismatch``, ``variation`` and
+``unmodelled`` keys; a key it does not set is neutral (a scale of 1, no extra delay, no
+variation, no unmodelled dynamics), not the config's own value, so a setting means the same
+whatever the config's fleet is. The simulator's priors follow the setting's product spread, their
+centre and width scaled with it; no prior follows the unmodelled dynamics, which the simulator
+cannot have.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import copy
 import numpy as np
 import pandas as pd
 
-from .fleet import NO_MISMATCH, NO_VARIATION
+from .fleet import NO_MISMATCH, NO_UNMODELLED, NO_VARIATION
 
 MECHANICS = ("l1", "l2", "m1", "J1", "m2", "J2", "m3", "Jm", "b_m", "b_s", "g")
 
@@ -55,6 +57,9 @@ def setting_config(config: dict, setting: dict) -> dict:
     out = copy.deepcopy(config)
     out["fleet"]["mismatch"] = {**NO_MISMATCH, **setting.get("mismatch", {})}
     out["fleet"]["variation"] = {**NO_VARIATION, **setting.get("variation", {})}
+    if "unmodelled" in setting or "unmodelled" in config["fleet"]:  # the key is optional
+        # the simulator's priors stay: it cannot be such a machine
+        out["fleet"]["unmodelled"] = {**NO_UNMODELLED, **setting.get("unmodelled", {})}
     out["simulator"] = simulator_following(config["simulator"], config["fleet"]["mismatch"],
                                            out["fleet"]["mismatch"])
     return out
@@ -178,3 +183,54 @@ def calibration_markdown(table: pd.DataFrame, target: int, pick: str, why: str,
     return ("\n".join(lines) + f"\n\nTarget: the benchmark needs the paper's {target} iterations "
             f"on the example pair ({example}). Pick: `{pick}`, {why}. {state}\n")
 
+
+
+def structure_levels(summary: pd.DataFrame, candidates: dict[str, list[str]]) -> pd.DataFrame:
+    """Per kind of unmodelled dynamics and candidate (weakest first) from a
+    ``benchmark_difficulty`` table: the benchmark's mean iterations, the runs that do not
+    converge, and whether the rule of ``structure_pick`` picks it."""
+    rows = []
+    for kind, names in candidates.items():
+        block = summary[summary["system"] == "all"].set_index("setting")
+        converged = [int(block.loc[n, "not_converged"]) == 0 for n in names]
+        picked = structure_pick(converged)
+        rows += [{"kind": kind, "setting": n, "mean_iterations": float(block.loc[n,
+                  "mean_iterations"]), "not_converged": int(block.loc[n, "not_converged"]),
+                  "pairs": int(block.loc[n, "pairs"]), "pick": i in picked}
+                 for i, n in enumerate(names)]
+    return pd.DataFrame(rows)
+
+
+def structure_pick(converged: list[bool]) -> tuple[int, int]:
+    """The two levels of a kind (indices into its candidates, weakest first) by the config's
+    rule: the strongest candidate on which the benchmark converges on every pair and the one
+    below it; the two weakest when that is the weakest or when no candidate converges on all."""
+    if len(converged) < 2:
+        raise ValueError(f"a kind needs at least two candidates, not {len(converged)}")
+    strongest = max((i for i, ok in enumerate(converged) if ok), default=0)
+    return (strongest - 1, strongest) if strongest >= 1 else (0, 1)
+
+
+def check_levels(chosen: list[str] | None, pick: list[str]) -> None:
+    """Refuse a config whose ``evidence/unmodelled/chosen`` is set and is not the pick."""
+    if chosen is not None and list(chosen) != list(pick):
+        raise ValueError(f"config key 'evidence/unmodelled/chosen': {list(chosen)} is not the "
+                         f"rule's pick {list(pick)}; the candidates' benchmark runs decide")
+
+
+def structure_markdown(table: pd.DataFrame, chosen: list[str] | None) -> str:
+    """The unmodelled dynamics' candidates, the rule's pick and the config's choice as
+    Markdown."""
+    lines = ["| kind | candidate | mean iterations | not converged |", "| --- | --- | --- | --- |"]
+    for row in table.itertuples():
+        mark = " (pick)" if row.pick else ""
+        lines.append(f"| {row.kind} | {row.setting}{mark} | {row.mean_iterations:.2f} | "
+                     f"{row.not_converged} of {row.pairs} |")
+    pick = list(table.loc[table["pick"], "setting"])
+    state = ("The config's `evidence/unmodelled/chosen` is the rule's pick." if chosen is not None
+             else "The config's `evidence/unmodelled/chosen` is not set yet: write the pick "
+                  "there before any hot start on these machines.")
+    return ("\n".join(lines) + "\n\nRule: per kind, the strongest candidate on which the "
+            "benchmark ILC converges on every pair and the one below it (the two weakest when "
+            f"that is the weakest or none converges on all). Pick: {', '.join(pick)}. "
+            f"{state}\n")

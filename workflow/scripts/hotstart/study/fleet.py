@@ -17,6 +17,11 @@ play and drive lag about zero, which P-hat lacks), ``extra_delay_ticks`` lengthe
 delay, and ``variation`` gives every machine the same trial-to-trial variation
 (``control.plant``). Scales of 1, no extra delay and no variation leave the machines exactly as
 written or drawn.
+
+Machines the simulator cannot be (``fleet/unmodelled``, ``unmodelled_machine``): dynamics that
+neither P-hat, the consistent simulator nor the fit has, at one strength for every machine, each
+machine's cogging phase drawn from its own stream ``SeedSequence([fleet/seed, id,
+len(PARTS), 0])``. No strength set leaves the machines as they are.
 """
 
 from __future__ import annotations
@@ -96,13 +101,27 @@ def fleet_document(config: dict) -> dict:
 NO_MISMATCH = {"mechanics": 1.0, "k_t": 1.0, "friction": 1.0, "play": 1.0, "T_lag": 1.0,
                "extra_delay_ticks": 0}
 NO_VARIATION = {"encoder_std": 0.0, "current_std": 0.0, "load_std": 0.0, "friction_std": 0.0}
+# fleet/unmodelled with no strength set; the other keys shape a kind that is set.
+NO_UNMODELLED = {"stribeck": 0.0, "stribeck_speed": 1.0, "shaft_hz": 0.0, "hub_fraction": 0.25,
+                 "shaft_damping_ratio": 0.05, "cogging": 0.0, "cogging_periods": 24,
+                 "delay_fraction": 0.0}
+STRENGTHS = ("stribeck", "shaft_hz", "cogging", "delay_fraction")  # 0: the kind is absent
+
+
+def unmodelled_strengths(unmodelled: dict) -> dict:
+    """The kinds of ``fleet/unmodelled`` that are set (strength above 0), by key."""
+    u = {**NO_UNMODELLED, **unmodelled}
+    return {k: u[k] for k in STRENGTHS if float(u[k]) > 0}
 
 
 def hardness(fleet: dict) -> dict:
-    """The parts of the fleet's ``mismatch`` and ``variation`` that move the machines: each
-    that is not neutral, by its key ({} for the machines as written or drawn)."""
+    """The parts of the fleet's ``mismatch``, ``variation`` and ``unmodelled`` that move the
+    machines: each that is not neutral, by its key ({} for the machines as written or drawn)."""
     neutral = {"mismatch": NO_MISMATCH, "variation": NO_VARIATION}
-    return {k: fleet[k] for k, none in neutral.items() if {**none, **fleet[k]} != none}
+    out = {k: fleet[k] for k, none in neutral.items() if {**none, **fleet[k]} != none}
+    if unmodelled_strengths(fleet.get("unmodelled", {})):
+        out["unmodelled"] = {**NO_UNMODELLED, **fleet["unmodelled"]}
+    return out
 
 
 def _about(value: float, centre: float, scale: float) -> float:
@@ -147,12 +166,68 @@ def varied_machine(entry: dict, variation: dict) -> dict:
     return out
 
 
+def unmodelled_machine(entry: dict, unmodelled: dict, seed: int) -> dict:
+    """A ``systems`` entry with the fleet's unmodelled dynamics (``control.plant``'s
+    ``UNMODELLED`` keys in an ``unmodelled`` part), the entry itself when none is set.
+
+    ``stribeck``: the motor's friction at rest above its Coulomb level, relative to it;
+    ``shaft_hz``: the resonance [Hz] of the motor and a hub of ``hub_fraction`` of the motor's
+    inertia (taken from it) on a shaft of damping ratio ``shaft_damping_ratio``; ``cogging``
+    [N m] at ``cogging_periods`` per revolution, the phase drawn per machine;
+    ``delay_fraction``: of a tick, besides the drive's whole ticks."""
+    set_ = unmodelled_strengths(unmodelled)
+    if not set_:
+        return entry
+    u = {**NO_UNMODELLED, **unmodelled}
+    out = {**entry, "mechanics": dict(entry["mechanics"])}
+    part: dict = {}
+    if "stribeck" in set_:
+        part["stribeck_torque"] = _round(float(u["stribeck"]) * float(entry["friction"]["tau_c"]))
+        part["stribeck_speed"] = float(u["stribeck_speed"])
+    if "shaft_hz" in set_:
+        jm = float(entry["mechanics"]["Jm"])
+        frac = float(u["hub_fraction"])
+        mu = jm * frac * (1 - frac)  # reduced inertia of the rotor (1 - frac) and the hub (frac)
+        stiffness = (2 * math.pi * float(u["shaft_hz"])) ** 2 * mu
+        part["shaft_stiffness"] = _round(stiffness)
+        part["shaft_damping"] = _round(2 * float(u["shaft_damping_ratio"])
+                                       * math.sqrt(stiffness * mu))
+        part["hub_inertia"] = _round(jm * frac)
+        out["mechanics"]["Jm"] = _round(jm * (1 - frac))
+    if "cogging" in set_:
+        rng = np.random.default_rng(np.random.SeedSequence([int(seed), int(entry["id"]),
+                                                            len(PARTS), 0]))
+        part["cogging_torque"] = float(u["cogging"])
+        part["cogging_periods"] = int(u["cogging_periods"])
+        part["cogging_phase"] = _round(float(rng.uniform(0.0, 2 * math.pi)))
+    if "delay_fraction" in set_:
+        part["delay_fraction"] = float(u["delay_fraction"])
+    out["unmodelled"] = part
+    return out
+
+
 def check_difficulty(config: dict) -> list[tuple[str, str]]:
-    """(config key, reason) of each setting of fleet/mismatch and fleet/variation that the
-    machines cannot take: a variation set both for the fleet and by a machine, a drive delay
-    that the extra ticks make negative."""
+    """(config key, reason) of each setting of fleet/mismatch, fleet/variation and
+    fleet/unmodelled that the machines cannot take: a variation or unmodelled dynamics set both
+    for the fleet and by a machine, a drive delay that the extra ticks make negative, a shaft on
+    a machine without play, a delay fraction of a tick or more."""
     fleet = config["fleet"]
     bad = []
+    unmodelled = {**NO_UNMODELLED, **fleet.get("unmodelled", {})}
+    if unmodelled_strengths(unmodelled):
+        bad += [(f"systems/{i}/unmodelled", "is set, and so is fleet/unmodelled: set the "
+                 "unmodelled dynamics in one of them")
+                for i, e in enumerate(config["systems"]) if "unmodelled" in e]
+    if float(unmodelled["delay_fraction"]) >= 1:
+        bad += [("fleet/unmodelled/delay_fraction", f"{unmodelled['delay_fraction']} is a tick "
+                 "or more: give whole ticks to fleet/mismatch/extra_delay_ticks")]
+    if not 0 < float(unmodelled["hub_fraction"]) < 1:
+        bad += [("fleet/unmodelled/hub_fraction", f"{unmodelled['hub_fraction']} is not "
+                 "between 0 and 1 (the hub's share of the motor's inertia)")]
+    if float(unmodelled["shaft_hz"]) > 0:
+        bad += [("fleet/unmodelled/shaft_hz", f"a compliant shaft needs play, and system "
+                 f"{e['id']} has none") for e in config["systems"]
+                if float(e["play"]["width"]) <= 0]
     if float(fleet["variation"]["encoder_std"]) > 0:
         bad += [(f"systems/{i}/encoder/noise_std", "is set, and so is fleet/variation/"
                  "encoder_std: set the encoder noise in one of them")
@@ -170,9 +245,12 @@ def check_difficulty(config: dict) -> list[tuple[str, str]]:
 
 
 def hardened_systems(config: dict) -> list[dict]:
-    """The config's ``systems`` (written or drawn) at the fleet's mismatch and variation."""
+    """The config's ``systems`` (written or drawn) at the fleet's mismatch, variation and
+    unmodelled dynamics."""
     fleet = config["fleet"]
     if not hardness(fleet):
         return config["systems"]
-    return [varied_machine(mismatched_machine(e, config["model"], fleet["mismatch"]),
-                           fleet["variation"]) for e in config["systems"]]
+    return [unmodelled_machine(
+        varied_machine(mismatched_machine(e, config["model"], fleet["mismatch"]),
+                       fleet["variation"]), fleet.get("unmodelled", {}), int(fleet["seed"]))
+        for e in config["systems"]]
