@@ -404,6 +404,14 @@ evidence:
     # 3.85 (0), 3.83 (0), 3.85 (0); delay_fraction 4.03 (0), 4.42 (0), 5.08 (0).
     chosen: [stribeck_1, stribeck_2, shaft_400hz, shaft_200hz, cogging_0.05, cogging_0.1,
              delay_frac0.5, delay_frac0.75]
+    # The starts measured at each chosen level (evidence_unmodelled), on the study's machines
+    # (the default split) and on the generated fleets of `fleet_seeds` at that level (the seeds
+    # of evidence/difficulty/fleet_seeds: each fleet's machines are those of its seed there).
+    # `true_model` there: the model class's parameters at the machine's true values, the
+    # unmodelled part left out.
+    methods: [direct, burner, burner_consistent, burner_sim_only, identified, twin,
+              twin_no_alpha, true_model, oracle, oracle_alpha]
+    fleet_seeds: [101, 102, 103]
   # Half the way to the true model (evidence_reading; docs/evidence.md, "Reading the machine"):
   # how much of what reading a machine's burner run is worth (true_model) each start gets.
   reading:

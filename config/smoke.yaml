@@ -37,6 +37,8 @@ evidence:
   unmodelled: {candidates: {stribeck: [stribeck_0.5, stribeck_2], shaft: [shaft_400hz, shaft_100hz],
                             cogging: [cogging_0.02, cogging_0.1],
                             delay_fraction: [delay_frac0.25, delay_frac0.75]},
-               chosen: null}
+               chosen: [stribeck_0.5, stribeck_2, shaft_400hz, shaft_100hz, cogging_0.02,
+                        cogging_0.1, delay_frac0.25, delay_frac0.75],
+               methods: [identified, twin], fleet_seeds: []}
   reading: {virtual_machines: 3, virtual_tasks: [1, 2], variants: {samples: [80], ensemble: 2},
             chosen: [], twin_settings: [all_x1.3]}

@@ -91,6 +91,11 @@ def test_how_hard_the_benchmark_is_and_the_calibration(evidence):
     assert list(levels["setting"]) == [n for names in candidates.values() for n in names]
     assert set(levels["pairs"]) == {3 * len(SMOKE["tasks"])}
     assert (levels.groupby("kind")["pick"].sum() == 2).all()  # two levels of each kind
+    table = csv(evidence, "unmodelled.csv")
+    unmodelled = EV["unmodelled"]
+    assert list(dict.fromkeys(table["scope"])) == [f"{n}: machines" for n in unmodelled["chosen"]]
+    assert set(table["method"]) == set(unmodelled["methods"])
+    assert set(table["pairs"]) == {8}  # the default split's validation pairs
 
 
 def test_reading_the_machine(evidence):

@@ -195,6 +195,9 @@ HARD, HARD_FLEETS = 1, 2
 # the machines the simulator cannot be (the smoke config's evidence/unmodelled/candidates): two
 # strengths of each of 4 kinds, benchmark runs only, each kind a rollout of its own
 UNMODELLED = 8
+# the starts of the unmodelled table (smoke: identified and twin) on the study's machines at each
+# chosen level (smoke: all 8 candidates; no fleets)
+UNMODELLED_STARTS = 2
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
@@ -204,14 +207,14 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # + the twin starts (twin, twin_no_alpha, oracle_alpha) of each root: the study's, each
     # fleet's, the virtual set's and the twin setting's (all_x1.3: HARD and its fleets)
     "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4
-    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS),
+    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED,  # + the twin at each level
     # 6 priors, each fleet's two fidelities, the hard study's three
     "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4,  # + 80 samples
     # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
     "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
     "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED) + 6,
-    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS) + 3,
+    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 3,
     # the fleet file of each setting's root: results/fleet.yaml for base
     "benchmark_dataset": 1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED,
     "fleet": SETTINGS + UNMODELLED, "unmodelled_levels": 1,
@@ -233,9 +236,10 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # validation set's 3 burner runs and benchmark runs of its 3 x 2 pairs
     # machines' fits at the twin setting all_x1.3 (evidence/reading/twin_settings: HARD and its
     # fleets); the twin's runs on every pair of each root (the virtual set's 6 validation pairs)
-    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS),
-    "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS,
-    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS) + 6, "twin_table": 1,
+    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS + UNMODELLED),
+    "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS + UNMODELLED,
+    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 6, "twin_table": 1,
+    "unmodelled_table": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1,
     # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)
@@ -271,11 +275,13 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # studies' (2 splits x (10 + 6)), and burner_sim_only then on all 12 pairs.
     # The twin table: twin, twin_no_alpha and oracle_alpha on the 10 pairs validated in some
     # split, each fleet's 8 and the virtual set's 6 (a part of its 12 starts), and with
-    # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets.
+    # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets;
+    # the unmodelled table's starts on the 8 pairs of the study's machines at each level.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
                                       + 12 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
-                                      + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS))
+                                      + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS)
+                                      + UNMODELLED_STARTS * 8 * UNMODELLED)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

@@ -80,7 +80,14 @@ UNMODELLED_LEVELS = EVIDENCE["unmodelled"]  # its candidates are difficulty sett
 # results/evidence/difficulty/{setting}/fleets/fleet{seed}.
 LEVELS = list(EVIDENCE["difficulty"]["levels"])
 DIFFICULTY_FLEET_SEEDS = sorted(
-    {int(s) for s in (*CALIBRATION["fleet_seeds"], *EVIDENCE["difficulty"]["fleet_seeds"])}
+    {
+        int(s)
+        for s in (
+            *CALIBRATION["fleet_seeds"],
+            *EVIDENCE["difficulty"]["fleet_seeds"],
+            *UNMODELLED_LEVELS["fleet_seeds"],
+        )
+    }
 )
 
 
@@ -117,6 +124,12 @@ def hardness_outputs():
         out += ["results/evidence/difficulty_summary.md"]
         out += expand("results/evidence/difficulty_savings.{ext}", ext=["png", "pdf"])
     return out
+
+
+def unmodelled_outputs():
+    """The starts on the machines the simulator cannot be, once their levels are chosen
+    (evidence/unmodelled/chosen set)."""
+    return ["results/evidence/unmodelled.md"] if UNMODELLED_LEVELS["chosen"] else []
 
 
 def chosen_setting():
@@ -915,6 +928,8 @@ localrules:
     evidence_calibration,
     unmodelled_levels,
     evidence_unmodelled_levels,
+    unmodelled_table,
+    evidence_unmodelled,
     calibrated_summary,
     evidence_calibrated,
     difficulty_summary,

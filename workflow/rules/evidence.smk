@@ -305,5 +305,6 @@ rule evidence:
         "results/evidence/benchmark_difficulty.md",
         "results/evidence/calibration.md",
         "results/evidence/unmodelled_levels.md",
+        unmodelled_outputs(),
         hardness_outputs(),
         READING_OUTPUTS,

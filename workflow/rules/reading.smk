@@ -695,7 +695,45 @@ rule twin_table:
         captions=TWIN_CAPTIONS,
         level=EVIDENCE["level"],
     script:
-        "../scripts/twin_table.py"
+        "../scripts/outcome_table.py"
+
+
+rule unmodelled_table:
+    """What the starts that read the machine reach against the benchmark on the machines the
+    simulator cannot be: trials to converge, the last J and nu, per level and scope."""
+    input:
+        unpack(unmodelled_inputs),
+    output:
+        rows="results/evidence/unmodelled_rows.csv",
+        csv=report(
+            "results/evidence/unmodelled.csv",
+            caption="../report/unmodelled.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/unmodelled.md",
+    log:
+        "results/logs/unmodelled_table.log",
+    benchmark:
+        "results/benchmarks/unmodelled_table.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.outcome", "study.table1", "study.runfile"),
+        scopes=unmodelled_studies,
+        captions={scope: caption for scope, (caption, _) in UNMODELLED_SCOPES.items()},
+        level=EVIDENCE["level"],
+    script:
+        "../scripts/outcome_table.py"
+
+
+rule evidence_unmodelled:
+    """Sub-target: the starts that read the machine on the machines the simulator cannot be."""
+    input:
+        "results/evidence/unmodelled.md",
 
 
 rule evidence_twin:

@@ -185,29 +185,82 @@ def twin_methods(scope):
     return [m for m in TWIN_METHODS if scope != "virtual" or m != "oracle"]
 
 
-def twin_inputs(wildcards):
-    """Per scope and study root of the twin table: the benchmark's and each start's runs."""
+def outcome_inputs(scopes, methods):
+    """Per scope and study root of an outcome table (``scopes``: scope to caption and roots;
+    ``methods``: a scope's starts): the benchmark's and each start's runs."""
     return {
         f"{i}_{kind}": runs
-        for i, (scope, (_, roots)) in enumerate(TWIN_SCOPES.items())
+        for i, (scope, (_, roots)) in enumerate(scopes.items())
         for j, root in enumerate(roots)
         for kind, runs in (
             (f"{j}_benchmark", validation_runs("benchmark", root)),
-            (f"{j}_hotstart", study_runs(root, twin_methods(scope))["hotstart"]),
+            (f"{j}_hotstart", study_runs(root, methods(scope))["hotstart"]),
         )
     }
 
 
-def twin_studies(wildcards):
-    """Per scope: its study roots' validation pairs, in the order of twin_inputs."""
+def outcome_studies(scopes, methods):
+    """Per scope: its starts and its study roots' validation pairs, in outcome_inputs' order."""
     return [
         {
             "scope": scope,
-            "methods": twin_methods(scope),
+            "methods": methods(scope),
             "studies": [[list(p) for p in validation(root)] for root in roots],
         }
-        for scope, (_, roots) in TWIN_SCOPES.items()
+        for scope, (_, roots) in scopes.items()
     ]
+
+
+def twin_inputs(wildcards):
+    """Per scope and study root of the twin table: the benchmark's and each start's runs."""
+    return outcome_inputs(TWIN_SCOPES, twin_methods)
+
+
+def twin_studies(wildcards):
+    """Per scope of the twin table: its starts and study roots' validation pairs."""
+    return outcome_studies(TWIN_SCOPES, twin_methods)
+
+
+# Machines the simulator cannot be (evidence/unmodelled): the starts that read the machine at
+# each chosen level, on the study's machines and on the level's generated fleets.
+UNMODELLED_METHODS = list(UNMODELLED_LEVELS["methods"])
+UNMODELLED_SCOPES = {
+    scope: entry
+    for name in UNMODELLED_LEVELS["chosen"] or []
+    for scope, entry in (
+        (
+            f"{name}: machines",
+            (f"The study's machines at {name}: the default split", [level_root(name)]),
+        ),
+        (
+            f"{name}: fleets",
+            (
+                f"The {len(UNMODELLED_LEVELS['fleet_seeds'])} generated fleets at {name}, pooled",
+                [level_fleet_root(name, s) for s in UNMODELLED_LEVELS["fleet_seeds"]],
+            ),
+        ),
+    )
+    if UNMODELLED_LEVELS["fleet_seeds"] or scope.endswith(": machines")
+}
+
+
+def unmodelled_methods(scope):
+    """The starts of the unmodelled table (every scope has them all)."""
+    return UNMODELLED_METHODS
+
+
+def unmodelled_inputs(wildcards):
+    """Per scope and study root of the unmodelled table: the benchmark's and each start's runs;
+    the levels' pick, which refuses a chosen level that is not it."""
+    return {
+        "levels": "results/evidence/unmodelled_levels.csv",
+        **outcome_inputs(UNMODELLED_SCOPES, unmodelled_methods),
+    }
+
+
+def unmodelled_studies(wildcards):
+    """Per scope of the unmodelled table: its starts and study roots' validation pairs."""
+    return outcome_studies(UNMODELLED_SCOPES, unmodelled_methods)
 
 
 def member_network(wildcards):

@@ -511,9 +511,22 @@ properties:
       unmodelled:
         type: object
         additionalProperties: false
-        required: [candidates, chosen]
+        required: [candidates, chosen, methods, fleet_seeds]
         description: "the levels of the machines the simulator cannot be (docs/evidence.md)"
         properties:
+          methods:
+            type: array
+            items:
+              enum: [direct, burner, burner_consistent, burner_sim_only, drive_model, identified,
+                     twin, twin_no_alpha, true_model, oracle, oracle_alpha]
+            minItems: 1
+            uniqueItems: true
+            description: "the starts measured at each chosen level"
+          fleet_seeds:
+            type: array
+            items: {type: integer, minimum: 0}
+            uniqueItems: true
+            description: "generated fleets at each chosen level (seeds of fleet/seed)"
           candidates:
             type: object
             minProperties: 1

@@ -1,12 +1,13 @@
 """What a start's ILC runs reach against the benchmark's: trials to converge, the first and last
-J, the last constraint violation (the twin table, ``twin_table``)."""
+J, the last constraint violation (the twin table, ``twin_table``; the machines the simulator
+cannot be, ``unmodelled_table``)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-from .table1 import iterations
+from .table1 import iterations, load_study_runs
 
 
 def outcome_rows(scope: str, benchmark: dict, hot: dict[str, dict]) -> pd.DataFrame:
@@ -31,6 +32,20 @@ def outcome_rows(scope: str, benchmark: dict, hot: dict[str, dict]) -> pd.DataFr
                 "benchmark_last_nu": float(np.max(b["nu"][-1])) if b["n_iterations"] else np.nan,
             })
     return pd.DataFrame(rows)
+
+
+def scope_rows(scopes: list[dict], runs: dict) -> pd.DataFrame:
+    """``outcome_rows`` of every scope and study: ``scopes`` as the rules' params (each with
+    ``scope``, ``methods`` and ``studies``, a list of validation pairs per study), ``runs`` the
+    rule's inputs by key ``{i}_{j}_benchmark`` and ``{i}_{j}_hotstart`` (scope i, study j)."""
+    parts = []
+    for i, scope in enumerate(scopes):
+        for j, pairs in enumerate(scope["studies"]):
+            pairs = [(int(s), int(t)) for s, t in pairs]
+            benchmark, hot = load_study_runs(pairs, runs[f"{i}_{j}_benchmark"],
+                                             runs[f"{i}_{j}_hotstart"], scope["methods"])
+            parts.append(outcome_rows(scope["scope"], benchmark, hot).assign(study=j))
+    return pd.concat(parts, ignore_index=True)
 
 
 def _saved(g: pd.DataFrame) -> float:
