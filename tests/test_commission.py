@@ -237,6 +237,31 @@ def test_the_loop_by_the_command_is_the_workflows_run(commissioned, method):
     assert state["state"] is None and state["next_trial"] is None  # the budget is spent
 
 
+def test_the_twin_start_writes_the_workflows_twin_run(commissioned):
+    work, results, _, _ = commissioned
+    mine = json.loads((work / "twin" / "twin_run.json").read_text())
+    workflow = json.loads((results / "twin" / f"sys{SYSTEM}" / f"task{TASK:02d}.json")
+                          .read_text())
+    assert mine["method"] == workflow["method"] == "twin"
+    assert mine["n_iterations"] == workflow["n_iterations"] == SMOKE["ilc"]["iterations"]
+    assert mine["iterations_to_converge"] == workflow["iterations_to_converge"]
+    assert np.allclose(mine["J"], workflow["J"], rtol=0, atol=1e-9)
+    assert np.allclose(mine["nu"], workflow["nu"], rtol=0, atol=1e-9)
+    assert not (work / "identified" / "twin_run.json").exists()  # the twin start's alone
+
+
+def test_a_failed_solve_exits_3_and_writes_nothing(commissioned, tmp_path):
+    work, _, _, common = commissioned
+    # A task no machine can do: the slider above 99.9% of its stroke from sample 2 on, when it
+    # starts at the bottom. The task is well formed; its first control step cannot succeed.
+    out = command("start", str(work / "machine.json"), "--task", str(0.999 * STROKE), "2", "2",
+                  "--method", "benchmark", "--state", "state.json", "--trial", "trial01.csv",
+                  *common, cwd=tmp_path)
+    assert out.returncode == 3, out.stderr
+    assert "a solve failed" in out.stderr and "the first control step failed" in out.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_the_command_prints_each_trials_outcome(commissioned):
     _, _, logs, _ = commissioned
     steps = [line for log in logs for line in log.splitlines() if line.startswith("trial ")]

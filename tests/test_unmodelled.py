@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import ROOT, load_config
+from conftest import ROOT, copy_workflow, load_config, snakemake
 from hotstart.control.model import ModelParams
 from hotstart.control.plant import (
     DRIVE_KEYS,
@@ -202,6 +202,39 @@ def test_a_setting_sets_the_unmodelled_dynamics_and_leaves_the_simulator_alone()
     # a setting without them is neutral in them, whatever the config's fleet has
     config["fleet"]["unmodelled"] = {**NO_UNMODELLED, "cogging": 0.1}
     assert setting_config(config, {})["fleet"]["unmodelled"] == NO_UNMODELLED
+
+
+def planned_simulated_sets(tmp_path, *targets: str) -> set[str]:
+    """The folders of the simulated shards a dry run of ``targets`` (the paper's config) makes."""
+    out = snakemake(copy_workflow(tmp_path), "-n", *targets, timeout=600)
+    lines = [line.split("output:")[1].strip() for line in out.stdout.splitlines()
+             if "output:" in line and "/simulated/" in line]
+    return {line.rsplit("/", 1)[0] for line in lines}
+
+
+# The unmodelled levels: their machines differ, their simulator does not. Their networks read
+# results/'s sets, and a fleet's those of the fleet of its seed (evidence/fleets): the same
+# shards, byte for byte, made once. all_x1.3 scales the simulator's priors with the machines:
+# its root and its fleets (of another prior than evidence/fleets') each make their own.
+D = "results/evidence/difficulty"
+
+
+@pytest.mark.parametrize(
+    ("targets", "folders"),
+    [
+        ((f"{D}/stribeck_1/models/network_consistent.pt",
+          f"{D}/shaft_200hz/fleets/fleet102/models/network_approximate.pt"),
+         {"results/simulated/consistent",
+          "results/evidence/fleets/fleet102/simulated/approximate"}),
+        ((f"{D}/all_x1.3/models/network_consistent.pt",
+          f"{D}/all_x1.3/fleets/fleet101/models/network_consistent.pt"),
+         {f"{D}/all_x1.3/simulated/consistent",
+          f"{D}/all_x1.3/fleets/fleet101/simulated/consistent"}),
+    ],
+    ids=["simulator_alone_shares", "simulator_changed_makes_its_own"],
+)
+def test_a_root_reads_the_simulated_set_of_its_simulator_settings(tmp_path, targets, folders):
+    assert planned_simulated_sets(tmp_path, *targets) == folders
 
 
 @pytest.mark.parametrize(

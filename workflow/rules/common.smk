@@ -463,21 +463,48 @@ def fidelity_simulator(fidelity, root="results"):
     return {**sim, "samples": int(m[1]), "shards": int(m[1]) // per_shard}
 
 
+def simulator_settings(root, fidelity):
+    """The config parts a shard of a study root's simulated set of one fidelity depends on."""
+    cfg = root_config(root)
+    keys = ("N", "dt", "model", "ilc", "simulation", "example_task")
+    return {**{k: cfg[k] for k in keys}, "simulator": fidelity_simulator(fidelity, root)}
+
+
 def simulator_config(wildcards):
     """The config parts a shard of the simulated set of one fidelity depends on."""
-    keys = ("N", "dt", "model", "ilc", "simulation", "example_task")
-    root = wildcard_root(wildcards)
-    return {
-        **{k: root_config(root)[k] for k in keys},
-        "simulator": fidelity_simulator(wildcards.fidelity, root),
-    }
+    return simulator_settings(wildcard_root(wildcards), wildcards.fidelity)
+
+
+@functools.lru_cache(maxsize=None)
+def simulated_root(root, fidelity):
+    """The study root whose simulated set of a fidelity a root's jobs read: results/'s where
+    the root's simulator settings are the default study's (machines the simulator cannot be
+    leave the simulator as it is: the same shards, byte for byte); for a fleet of a difficulty
+    setting, else those of the fleet of its seed (evidence/fleets) or of its setting's root;
+    else its own."""
+    mine = simulator_settings(root, fidelity)
+    homes = ["results"]
+    m = re.fullmatch(r"(results/evidence/difficulty/[^/]+)/fleets/fleet(\d+)", root)
+    if m is not None:
+        if int(m[2]) in FLEET_SEEDS:
+            homes.append(f"results/evidence/fleets/fleet{m[2]}")
+        homes.append(m[1])
+    for home in homes:
+        if simulator_settings(home, fidelity) == mine:
+            return home
+    return root
+
+
+def shard_files(root, fidelity):
+    """All shards of a study root's simulated set of a fidelity, where they are made."""
+    home = simulated_root(root, fidelity)
+    shards = int(fidelity_simulator(fidelity, root)["shards"])
+    return [f"{home}/simulated/{fidelity}/shard{k}.npz" for k in range(shards)]
 
 
 def simulated_shards(wildcards):
     """All shards of the simulated set of a fidelity (of the job's study root)."""
-    root = wildcard_root(wildcards)
-    shards = int(fidelity_simulator(wildcards.fidelity, root)["shards"])
-    return [f"{root}/simulated/{wildcards.fidelity}/shard{k}.npz" for k in range(shards)]
+    return shard_files(wildcard_root(wildcards), wildcards.fidelity)
 
 
 def root_network(wildcards):

@@ -330,9 +330,7 @@ rule train_param_network:
     """The physics head: a network that reads a machine's parameters from its burner run,
     trained on a study root's consistent simulated set."""
     input:
-        simulated=lambda wildcards: [
-            f"{wildcards.root}/simulated/consistent/shard{k}.npz" for k in SHARDS
-        ],
+        simulated=lambda wildcards: shard_files(wildcards.root, "consistent"),
     output:
         model="{root}/models/param_network.pt",
         curves="{root}/models/param_network_loss.csv",
@@ -404,7 +402,7 @@ rule identify_simulated:
     """Every simulated machine of a shard of the consistent set identified from its burner run
     (at the simulator's one delay), the informed network's inputs."""
     input:
-        shard="{root}/simulated/consistent/shard{shard}.npz",
+        shard=lambda wildcards: shard_files(wildcards.root, "consistent")[int(wildcards.shard)],
         control=ILC_SOLVERS["control"],
         rollouts=simulated_fit_rollouts,
         sensitivities=simulated_fit_sensitivities,
@@ -433,9 +431,7 @@ rule train_network_informed:
     input:
         unpack(root_dataset),
         simulated=member_shards,
-        fits=lambda wildcards: [
-            f"{wildcard_root(wildcards)}/simulated/consistent/fits/shard{k}.npz" for k in SHARDS
-        ],
+        fits=lambda wildcards: simulated_fits(wildcard_root(wildcards)),
         burner=root_burner_runs,
         machine_fits=lambda wildcards: [
             f"{wildcard_root(wildcards)}/identified/sys{s}.json"

@@ -271,7 +271,7 @@ def member_network(wildcards):
 
 def member_shards(wildcards):
     """The consistent simulated set of an ensemble member's study root (today's network's)."""
-    return [f"{wildcard_root(wildcards)}/simulated/consistent/shard{k}.npz" for k in SHARDS]
+    return shard_files(wildcard_root(wildcards), "consistent")
 
 
 def ensemble_pairs(wildcards):
@@ -293,12 +293,10 @@ def fit_prior(fit):
     return fit.partition("-")[2]
 
 
-def identification_config(wildcards):
+def identification_settings(root="results", fit="identified"):
     """The config parts a fit depends on: the burner run's, the consistent simulator's priors
-    (of the job's study root, under the fit's prior; the virtual machines are the config's own)
-    and the fit's."""
-    root = wildcards.root if hasattr(wildcards, "root") else "results"
-    fit = wildcards.fit if hasattr(wildcards, "fit") else "identified"
+    (of the study root, under the fit's prior; the virtual machines are the config's own) and
+    the fit's."""
     cfg = root_config(root)
     return {
         **{k: cfg[k] for k in ("N", "dt", "model", "simulation", "example_task")},
@@ -306,6 +304,31 @@ def identification_config(wildcards):
         "simulator": fidelity_simulator(prior_fidelity(fit_prior(fit)), root),
         "evidence": {"reading": {"identification": EVIDENCE["reading"]["identification"]}},
     }
+
+
+def identification_config(wildcards):
+    """The config parts a job's fit depends on (``identification_settings`` of its root and
+    fit)."""
+    root = wildcards.root if hasattr(wildcards, "root") else "results"
+    fit = wildcards.fit if hasattr(wildcards, "fit") else "identified"
+    return identification_settings(root, fit)
+
+
+@functools.lru_cache(maxsize=None)
+def simulated_fits_root(root):
+    """Where the fits of a study root's consistent simulated set are made: with the set, in
+    results/, where the fit's settings are the default study's too (the same fits, byte for
+    byte), else in the root."""
+    same = simulated_root(root, "consistent") == "results" and identification_settings(
+        root
+    ) == identification_settings("results")
+    return "results" if same else root
+
+
+def simulated_fits(root):
+    """The fits of every shard of a study root's consistent simulated set, where they are made."""
+    home = simulated_fits_root(root)
+    return [f"{home}/simulated/consistent/fits/shard{k}.npz" for k in SHARDS]
 
 
 def simulated_fit_structures(wildcards):

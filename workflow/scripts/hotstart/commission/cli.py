@@ -28,33 +28,40 @@ def _common(ap: argparse.ArgumentParser) -> None:
                          "a cache under $HOTSTART_CACHE or ~/.cache/hotstart")
 
 
+def _subcommand(sub, name: str, summary: str, description: str,
+                inputs: dict[str, str], output: str | None = None) -> argparse.ArgumentParser:
+    """A subcommand with its positional input files and, if ``output``, its ``-o`` file."""
+    p = sub.add_parser(name, help=summary, description=description)
+    for arg, text in inputs.items():
+        p.add_argument(arg, help=text)
+    if output is not None:
+        p.add_argument("-o", "--output", required=True, help=output)
+    _common(p)
+    return p
+
+
 def parser() -> argparse.ArgumentParser:
     """The command's parser: one subcommand per step of the procedure."""
     ap = argparse.ArgumentParser(prog="hotstart", description=__doc__.splitlines()[0],
                                  epilog="Files and steps: docs/commissioning.md.")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    _subcommand(sub, "burner-input", "the burner run's trial file, for the rig to play",
+                "Write the burner run's trial file: the benchmark initialization of the "
+                "study's reference task, the same for every machine of the P-hat product.",
+                {}, "the trial file to write (CSV)")
+    _subcommand(sub, "identify", "read the machine from its measured burner run",
+                "Fit the consistent simulator's parameters and the delay to the measured "
+                "burner run; write the machine file with the posterior standard deviations, "
+                "the misfit and warnings.",
+                {"measured": "the rig's measured file of the burner run (CSV)"},
+                "the machine file to write (JSON)")
 
-    p = sub.add_parser("burner-input", help="the burner run's trial file, for the rig to play",
-                       description="Write the burner run's trial file: the benchmark "
-                                   "initialization of the study's reference task, the same "
-                                   "for every machine of the P-hat product.")
-    p.add_argument("-o", "--output", required=True, help="the trial file to write (CSV)")
-    _common(p)
-
-    p = sub.add_parser("identify", help="read the machine from its measured burner run",
-                       description="Fit the consistent simulator's parameters and the delay to "
-                                   "the measured burner run; write the machine file with the "
-                                   "posterior standard deviations, the misfit and warnings.")
-    p.add_argument("measured", help="the rig's measured file of the burner run (CSV)")
-    p.add_argument("-o", "--output", required=True, help="the machine file to write (JSON)")
-    _common(p)
-
-    p = sub.add_parser("start", help="the first trial of a task on a read machine",
-                       description="Plan the first trial of a task: the twin start (the ILC "
-                                   "run on the machine's digital twin; the study's best), the "
-                                   "identified start, a study's network or the benchmark. "
-                                   "Writes the state file and trial 1's file.")
-    p.add_argument("machine", help="the machine file of 'hotstart identify' (JSON)")
+    p = _subcommand(sub, "start", "the first trial of a task on a read machine",
+                    "Plan the first trial of a task: the twin start (the ILC run on the "
+                    "machine's digital twin; the study's best), the identified start, a "
+                    "study's network or the benchmark. Writes the state file and trial 1's "
+                    "file, and for the twin start the twin's run.",
+                    {"machine": "the machine file of 'hotstart identify' (JSON)"})
     p.add_argument("--task", nargs=3, required=True, type=float,
                    metavar=("X_MIN", "K_LEFT", "K_RIGHT"),
                    help="the task: the slider height x_min [m] to clear at samples k_left and "
@@ -67,31 +74,30 @@ def parser() -> argparse.ArgumentParser:
                         "(results/models/network*.pt)")
     p.add_argument("--state", required=True, help="the state file to write (JSON)")
     p.add_argument("--trial", required=True, help="trial 1's file to write (CSV)")
-    _common(p)
+    p.add_argument("--twin-run", metavar="FILE",
+                   help="the twin start's twin run to write (a run file, JSON); default: "
+                        "twin_run.json beside the state file")
 
-    p = sub.add_parser("ilc-step", help="one ILC step from the trial just measured",
-                       description="From the measured trial: its J and nu, the convergence "
-                                   "rule's verdict, and the next trial's file. The state file "
-                                   "is updated in place, so commissioning can stop and resume.")
-    p.add_argument("state", help="the state file (JSON), updated")
-    p.add_argument("measured", help="the rig's measured file of the trial the state planned")
+    p = _subcommand(sub, "ilc-step", "one ILC step from the trial just measured",
+                    "From the measured trial: its J and nu, the convergence rule's verdict, "
+                    "and the next trial's file. The state file is updated in place, so "
+                    "commissioning can stop and resume.",
+                    {"state": "the state file (JSON), updated",
+                     "measured": "the rig's measured file of the trial the state planned"})
     p.add_argument("--trial", help="the next trial's file to write (CSV); default: "
                                    "trialNN.csv beside the state file")
-    _common(p)
 
-    p = sub.add_parser("simulate-rig", help="a simulated machine that plays a trial file",
-                       description="Play a trial file on a simulated machine and write what it "
-                                   "measures: one of the study's machines (with the study's "
-                                   "trial-to-trial variation) or a machine file's twin.")
-    p.add_argument("trial", help="the trial file to play (CSV)")
+    p = _subcommand(sub, "simulate-rig", "a simulated machine that plays a trial file",
+                    "Play a trial file on a simulated machine and write what it measures: one "
+                    "of the study's machines (with the study's trial-to-trial variation) or a "
+                    "machine file's twin.",
+                    {"trial": "the trial file to play (CSV)"}, "the measured file to write (CSV)")
     which = p.add_mutually_exclusive_group(required=True)
     which.add_argument("--system", type=int, help="one of the study config's machines, by id")
     which.add_argument("--machine", help="a machine file (JSON): its twin, noise-free")
     p.add_argument("--task-number", type=int, default=0,
                    help="the study's task number the trial seeds the variation with (0: as "
                         "the burner run)")
-    p.add_argument("-o", "--output", required=True, help="the measured file to write (CSV)")
-    _common(p)
     return ap
 
 
@@ -134,12 +140,16 @@ def run(args: argparse.Namespace) -> None:
             _say(f"warning: {warning}")
     elif args.command == "start":
         reading, sha = proc.Reading.from_file(study, args.machine)
+        twin_run = args.twin_run
+        if twin_run is None and args.method == "twin":
+            twin_run = Path(args.state).with_name("twin_run.json")
         session, trial = proc.start(study, reading, _task(args.task), args.method, sha,
-                                    args.network)
+                                    args.network, twin_run)
         files.write_json(args.state, session.to_dict())
         files.write_trial(args.trial, trial, study.dt)
+        twin = "" if twin_run is None else f", the twin's run in {twin_run}"
         _say(f"{args.method} start of task {session.task.to_dict()}: trial 1 in {args.trial}, "
-             f"state in {args.state} ({time.perf_counter() - t0:.1f} s)")
+             f"state in {args.state}{twin} ({time.perf_counter() - t0:.1f} s)")
     elif args.command == "ilc-step":
         session = proc.Session.from_file(study, args.state)
         measured = proc.read_measured_file(study, args.measured)

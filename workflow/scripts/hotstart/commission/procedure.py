@@ -27,9 +27,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from ..base.runtime import config_hash
+from ..base.runtime import config_hash, write_atomic
 from ..control.identification import measurement_std
 from ..control.ilc import (
+    ILCRun,
     ILCSettings,
     ILCState,
     ilc_next,
@@ -46,7 +47,8 @@ from ..learning.identify import fit_burner_run, fit_prior, fit_structures, fitte
 from ..learning.virtual import machine_entry
 from ..study.baselines import drive_start
 from ..study.config import validate
-from ..study.pairs import make_plant, pair_config, plant_structure, run_pair
+from ..study.pairs import make_plant, pair_config, pair_record, plant_structure, run_pair
+from ..study.runfile import dumps
 from ..study.twin import twin_plant
 from .files import (
     BURNER_TRIAL,
@@ -92,6 +94,8 @@ class Study:
     config: dict
     solvers: SolverCache
     progress: Callable[[str], None] = field(default=lambda line: None)
+    _steps: tuple[ControlStep, CorrectionStep] | None = field(default=None, repr=False,
+                                                             compare=False)
 
     @classmethod
     def load(cls, configfiles: tuple[str | Path, ...] = (), solver_dir: str | Path | None = None,
@@ -148,15 +152,17 @@ class Study:
                                 "identification"]})
 
     def steps(self) -> tuple[ControlStep, CorrectionStep]:
-        """The ILC's control and correction steps, compiled."""
-        ilc = self.config["ilc"]
-        args = (self.n, self.dt, int(ilc["model_substeps"]), int(ilc["ipopt_max_iter"]),
-                float(ilc["ipopt_tol"]))
-        dual = ilc["warm_start"] == "primal_dual"
-        return (ControlStep(*args, library=self.solvers.step("control_step"),
-                            dual_warm_start=dual),
-                CorrectionStep(*args, library=self.solvers.step("correction_step"),
-                               dual_warm_start=dual))
+        """The ILC's control and correction steps, compiled (loaded once per study)."""
+        if self._steps is None:
+            ilc = self.config["ilc"]
+            args = (self.n, self.dt, int(ilc["model_substeps"]), int(ilc["ipopt_max_iter"]),
+                    float(ilc["ipopt_tol"]))
+            dual = ilc["warm_start"] == "primal_dual"
+            self._steps = (ControlStep(*args, library=self.solvers.step("control_step"),
+                                       dual_warm_start=dual),
+                           CorrectionStep(*args, library=self.solvers.step("correction_step"),
+                                          dual_warm_start=dual))
+        return self._steps
 
     def control_step(self) -> ControlStep:
         return self.steps()[0]
@@ -292,13 +298,39 @@ def start_parameters(study: Study, reading: Reading, task: Task, method: str = "
     reading; alpha None), ``network`` (a burner-run network of a study, the file ``network``,
     on the measured burner run; alpha None) or ``benchmark`` (None, None, None: the ILC's own
     first step)."""
+    return _start_parameters(study, reading, task, method, network)[:3]
+
+
+def twin_run(study: Study, reading: Reading, task: Task) -> ILCRun:
+    """The benchmark ILC run of ``task`` on the reading's digital twin, noise-free, with the
+    study's ILC settings (rule ``twin_ilc``'s run; ``SolveFailed`` if a solve fails)."""
+    control, correction = study.steps()
+    study.progress(f"running the ILC on the twin ({study.settings.iterations} simulated "
+                   f"trials)")
+    run = run_pair(_pair(study, task), control, correction, None, twin(study, reading))
+    if run.failed:
+        raise SolveFailed(f"the twin's ILC run failed: {run.solves[-1]}")
+    return run
+
+
+def twin_record(study: Study, task: Task, run: ILCRun) -> dict:
+    """The twin's run as a run file's record, as rule ``twin_ilc`` writes it (system and task
+    number 0: a user's machine)."""
+    return pair_record(_pair(study, task), run, method="twin")
+
+
+def _start_parameters(study: Study, reading: Reading, task: Task, method: str,
+                      network: str | Path | None
+                      ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray | None,
+                                 ILCRun | None]:
+    """``start_parameters`` and the twin's run it came from (None for the other starts)."""
     if method == "benchmark":
-        return None, None, None
+        return None, None, None, None
     if method == "network":
         if network is None:
             raise InputError("--network: the network start needs a study's network file "
                              "(results/models/network*.pt)")
-        return (*network_start(network, reading.burner, task), None)
+        return (*network_start(network, reading.burner, task), None, None)
     if network is not None:
         raise InputError(f"--network is for the network start, not {method!r}")
     if method == "identified":
@@ -314,16 +346,11 @@ def start_parameters(study: Study, reading: Reading, task: Task, method: str = "
             sol = drive_start(step, task, reading.machine, (study.model.l1, study.model.l2))
         except ValueError as exc:
             raise SolveFailed(str(exc)) from exc
-        return sol.p, sol.theta_ref, None
+        return sol.p, sol.theta_ref, None, None
     if method == "twin":
-        control, correction = study.steps()
-        study.progress(f"running the ILC on the twin ({study.settings.iterations} simulated "
-                       f"trials)")
-        run = run_pair(_pair(study, task), control, correction, None, twin(study, reading))
-        if run.failed:
-            raise SolveFailed(f"the twin's ILC run failed: {run.solves[-1]}")
+        run = twin_run(study, reading, task)
         last = run.iterations[-1]  # a run that did not fail has the whole budget
-        return last.p, last.theta_ref, last.alpha
+        return last.p, last.theta_ref, last.alpha, run
     raise InputError(f"--method: {method!r} is not one of {', '.join(STARTS)}")
 
 
@@ -398,15 +425,21 @@ def network_start(path: str | Path, burner: np.ndarray,
 
 
 def start(study: Study, reading: Reading, task: Task, method: str = "twin",
-          machine_sha256: str = "", network: str | Path | None = None) -> tuple[Session, Trial]:
+          machine_sha256: str = "", network: str | Path | None = None,
+          twin_run_file: str | Path | None = None) -> tuple[Session, Trial]:
     """The commissioning of ``task`` on the machine of ``reading``, from ``method``'s start
     (``network``: the network file of the network start): the session before trial 1 and
-    trial 1 to play."""
-    p, theta_ref, alpha = start_parameters(study, reading, task, method, network)
+    trial 1 to play. ``twin_run_file``: where the twin start writes its twin's run (a run file,
+    as rule ``twin_ilc``'s), once the first control step has succeeded."""
+    if twin_run_file is not None and method != "twin":
+        raise InputError(f"--twin-run is for the twin start, not {method!r}")
+    p, theta_ref, alpha, run = _start_parameters(study, reading, task, method, network)
     init = None if p is None else (p, theta_ref)
     state, solves = ilc_start(task, study.model, study.control_step(), init, alpha)
     if state is None:
         raise SolveFailed(f"the first control step failed: {solves[-1]}")
+    if twin_run_file is not None:
+        write_atomic(twin_run_file, dumps(twin_record(study, task, run)))
     session = Session(machine_sha256, study.sha256(), task, method,
                       study.settings.iterations, state, [], solves)
     return session, session.next_trial(study.n)
