@@ -341,6 +341,41 @@ def test_virtual_summary_by_hand():
     assert "| net | 25 [0, 50] |  | 0 of 2 |" in virtual_markdown(summary, "net")
 
 
+def virtual_rows(lows: dict[str, float]) -> pd.DataFrame:
+    """A virtual validation table whose variants' paired differences have these lower ends."""
+    return pd.DataFrame([{"method": m, "minus_network": low + 3, "minus_network_low": low,
+                          "minus_network_high": low + 6, "interval": "bootstrap"}
+                         for m, low in lows.items()])
+
+
+def test_the_variant_rule_takes_every_candidate_whose_interval_is_above_zero():
+    from hotstart.study.reading import variant_markdown, variant_pick
+
+    summary = virtual_rows({"net": 0.0, "n3000": 18.0, "ensemble": 0.0, "param": 0.3,
+                            "informed": -2.0})
+    table = variant_pick(summary, ["param", "n3000", "ensemble", "informed"], "net")
+    assert list(table["method"]) == ["param", "n3000", "ensemble", "informed"]  # their order
+    assert list(table["pick"]) == [True, True, False, False]  # 0 is not above 0
+    md = variant_markdown(table)
+    assert "| param | 3.3 [0.3, 6.3] | yes |" in md and "| ensemble | 3.0 [0.0, 6.0] | no |" in md
+    with pytest.raises(ValueError, match=r"no row for the candidates \['n10000'\]"):
+        variant_pick(summary, ["n3000", "n10000"], "net")
+
+
+def test_a_chosen_variant_list_that_is_not_the_pick_is_refused_naming_the_key():
+    from hotstart.study.reading import check_variants
+
+    check_variants(["a", "b"], ["a", "b"])
+    for chosen in (["a"], ["a", "b", "c"], ["b", "a"], []):
+        with pytest.raises(ValueError, match="'evidence/reading/chosen'"):
+            check_variants(chosen, ["a", "b"])
+
+
+def test_every_table_of_the_chosen_variants_waits_for_the_choice_rule(tmp_path):
+    out = snakemake(copy_workflow(tmp_path), "-n", "results/table1_reading.csv", timeout=600)
+    assert "rule variant_choice:" in out.stdout and "rule virtual_validation:" in out.stdout
+
+
 def test_identify_job_writes_a_fit_of_the_smoke_study(smoke):
     out = snakemake(smoke, "results/identified/sys1.json", "--cores", "2", "--configfile",
                     "config/smoke.yaml")

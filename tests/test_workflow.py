@@ -241,7 +241,7 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 6, "twin_table": 1,
     "unmodelled_table": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
-    "virtual_validation": 1,
+    "virtual_validation": 1, "variant_choice": 1,
     # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)
     "train_network_member": 1, "predict_ensemble": 1,
     # the fleet's data: the network at weight 100 and fine-tuned in each split and fleet, and

@@ -884,6 +884,7 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/gap_splits.md",
     "results/evidence/reading/gap_fleets.md",
     "results/evidence/reading/virtual_validation.md",
+    "results/evidence/reading/variant_choice.md",
     "results/evidence/reading/fleet_data.md",
     "results/evidence/reading/consistent_fraction.md",
     "results/evidence/reading/gap.png",

@@ -567,10 +567,38 @@ rule virtual_validation:
         "../scripts/virtual_validation.py"
 
 
+rule variant_choice:
+    """The network variants the written choice rule picks from the virtual validation table,
+    checked against the config's evidence/reading/chosen (a config that differs is refused)."""
+    input:
+        "results/evidence/reading/virtual_validation.csv",
+    output:
+        csv="results/evidence/reading/variant_choice.csv",
+        md="results/evidence/reading/variant_choice.md",
+    log:
+        "results/logs/variant_choice.log",
+    benchmark:
+        "results/benchmarks/variant_choice.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.reading", "base.runtime"),
+        candidates=VARIANT_CANDIDATES,
+        chosen=EVIDENCE["reading"]["chosen"],
+        network=burner_method("consistent", FIDELITY),
+    script:
+        "../scripts/variant_choice.py"
+
+
 rule reading_study_table:
     """Table I of one study for the starts that read the machine (the gap table's rows)."""
     input:
         unpack(reading_study_inputs),
+        choice=VARIANT_CHOICE,
     output:
         "{study}/table1_reading.csv",
     log:
@@ -699,6 +727,7 @@ rule unmodelled_table:
     simulator cannot be: trials to converge, the last J and nu, per level and scope."""
     input:
         unpack(unmodelled_inputs),
+        choice=VARIANT_CHOICE if set(UNMODELLED_METHODS) & set(VARIANT_CANDIDATES) else [],
     output:
         rows="results/evidence/unmodelled_rows.csv",
         csv=report(

@@ -10,6 +10,12 @@ VARIANT_METHODS = [  # the network variants, by size of the simulated set, then 
     *[f"burner_consistent_n{int(n)}" for n in VARIANTS["samples"]],
     f"burner_consistent_ensemble{ENSEMBLE}",
 ]
+# The candidates of the written variant choice, whose pick is evidence/reading/chosen (checked
+# by variant_choice); a table that uses a chosen variant depends on that check.
+VARIANT_CANDIDATES = [*VARIANT_METHODS, "param_network", "burner_consistent_informed"]
+VARIANT_CHOICE = (
+    ["results/evidence/reading/variant_choice.csv"] if EVIDENCE["reading"]["chosen"] else []
+)
 # The starts run on the virtual validation set (the default split's networks), and the label
 # they are measured against.
 VIRTUAL_METHODS = [

@@ -232,3 +232,42 @@ def ensemble_document(members: list[dict], method: str) -> dict:
         pairs.append({"system": int(entry["system"]), "task": int(entry["task"]),
                       "p": [float(v) for v in p], "theta_ref": [float(v) for v in theta]})
     return {"method": method, "members": len(members), "pairs": pairs}
+
+
+def variant_pick(summary: pd.DataFrame, candidates: list[str], network: str) -> pd.DataFrame:
+    """The written choice rule on the virtual validation table: a candidate variant enters the
+    evidence when the lower end of the interval of its paired difference to ``network``
+    (iterations saved, pooled) is above 0; of several, all. One row per candidate, in the
+    candidates' order, with ``pick``."""
+    rows = summary.set_index("method")
+    missing = [c for c in candidates if c not in rows.index]
+    if missing:
+        raise ValueError(f"the virtual validation table has no row for the candidates {missing}")
+    table = rows.loc[list(candidates), ["minus_network", "minus_network_low",
+                                        "minus_network_high", "interval"]].reset_index()
+    table["pick"] = table["minus_network_low"] > 0
+    table.insert(1, "network", network)
+    return table
+
+
+def check_variants(chosen: list[str], pick: list[str]) -> None:
+    """Refuse a config whose ``evidence/reading/chosen`` is not the rule's pick."""
+    if list(chosen) != list(pick):
+        raise ValueError(f"config key 'evidence/reading/chosen': {list(chosen)} is not the "
+                         f"rule's pick {list(pick)} on virtual_validation.csv; the virtual "
+                         "validation decides")
+
+
+def variant_markdown(table: pd.DataFrame) -> str:
+    """The candidates, their paired differences and the rule's pick as Markdown."""
+    network = table["network"].iloc[0] if len(table) else "today's network"
+    lines = [f"| candidate | minus {network} | pick |", "| --- | --- | --- |"]
+    for row in table.itertuples():
+        lines.append(f"| {row.method} | {row.minus_network:.1f} [{row.minus_network_low:.1f}, "
+                     f"{row.minus_network_high:.1f}] | {'yes' if row.pick else 'no'} |")
+    cover = f" [{table['interval'].iloc[0]}]" if len(table) else ""
+    return ("\n".join(lines) + "\n\nRule (written before any variant's result): a variant "
+            "enters the evidence when the lower end of the interval of its paired difference "
+            f"to {network} on the virtual validation set (iterations saved, pooled, percentage "
+            f"points{cover}) is above 0; of several, all. The config's "
+            "`evidence/reading/chosen` is the pick.\n")
