@@ -96,6 +96,12 @@ def test_how_hard_the_benchmark_is_and_the_calibration(evidence):
     assert list(dict.fromkeys(table["scope"])) == [f"{n}: machines" for n in unmodelled["chosen"]]
     assert set(table["method"]) == set(unmodelled["methods"])
     assert set(table["pairs"]) == {8}  # the default split's validation pairs
+    misfit = csv(evidence, "unmodelled_misfit.csv")  # a row per validated machine of a level
+    assert list(dict.fromkeys(misfit["scope"])) == [f"{n}: machines" for n in unmodelled["chosen"]]
+    assert set(misfit["system"]) <= {1, 2, 3} and not misfit.duplicated(["scope", "system"]).any()
+    assert (misfit["misfit_sigmas"] > 0).all()
+    assert (misfit.groupby("scope")["pairs"].sum() == 8).all()
+    assert (misfit["warned"] == (misfit["misfit_sigmas"] > 2)).all()
 
 
 def test_reading_the_machine(evidence):

@@ -267,3 +267,31 @@ def test_the_levels_table_marks_the_pick_and_a_choice_that_is_not_it_is_refused(
     check_levels(["a1", "a2", "b1", "b2"], ["a1", "a2", "b1", "b2"])
     with pytest.raises(ValueError, match="evidence/unmodelled/chosen"):
         check_levels(["a2", "a3", "b1", "b2"], ["a1", "a2", "b1", "b2"])
+
+
+def test_the_misfit_table_sets_each_machines_misfit_beside_its_savings_by_hand():
+    from hotstart.study.misfit import misfit_markdown, misfit_rows
+
+    def run(method: str, system: int, task: int, it: int, bench: int) -> dict:
+        return {"scope": "L: machines", "study": 0, "method": method, "system": system,
+                "task": task, "iterations": it, "benchmark_iterations": bench,
+                "converged": it < 10}
+
+    rows = pd.DataFrame([run("identified", 1, 1, 2, 4), run("identified", 1, 2, 10, 10),
+                         run("oracle", 1, 1, 1, 4), run("oracle", 1, 2, 5, 10),
+                         run("identified", 2, 1, 1, 4), run("oracle", 2, 1, 1, 4)])
+    sigma = 1e-5
+    fits = [{"delay_ticks": 3, "rms": {"2": 9e-5, "3": 3e-5}},  # 3 sd at its delay: warned
+            {"delay_ticks": 2, "rms": {"2": 1e-5, "3": 4e-5}}]  # 1 sd: not
+    table = misfit_rows(rows, fits, [("L: machines", 0, 1), ("L: machines", 0, 2)], sigma)
+    one, two = table.to_dict("records")
+    assert math.isclose(one["misfit_sigmas"], 3.0) and one["warned"] and one["delay_ticks"] == 3
+    assert math.isclose(two["misfit_sigmas"], 1.0) and not two["warned"]
+    assert math.isclose(one["saved"], 100 * (1 - 12 / 14)) and one["not_converged"] == 1
+    assert one["lost_per_pair"] == (12 - 6) / 2 and two["lost_per_pair"] == 0
+    md = misfit_markdown(table)
+    assert "| L: machines | 1 of 2 | 1.00-3.00 | 14.3% | 75.0% | +3.00 | +0.00 |" in md
+    # without the reference's runs, the savings alone
+    alone = misfit_rows(rows[rows["method"] == "identified"], fits,
+                        [("L: machines", 0, 1), ("L: machines", 0, 2)], sigma)
+    assert "lost_per_pair" not in alone and "lost to" not in misfit_markdown(alone)

@@ -239,7 +239,7 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS + UNMODELLED),
     "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS + UNMODELLED,
     "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 6, "twin_table": 1,
-    "unmodelled_table": 1,
+    "unmodelled_table": 1, "unmodelled_misfit": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1, "variant_choice": 1,
     # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)

@@ -129,7 +129,9 @@ def hardness_outputs():
 def unmodelled_outputs():
     """The starts on the machines the simulator cannot be, once their levels are chosen
     (evidence/unmodelled/chosen set)."""
-    return ["results/evidence/unmodelled.md"] if UNMODELLED_LEVELS["chosen"] else []
+    if not UNMODELLED_LEVELS["chosen"]:
+        return []
+    return ["results/evidence/unmodelled.md", "results/evidence/unmodelled_misfit.md"]
 
 
 def chosen_setting():

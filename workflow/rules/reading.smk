@@ -755,10 +755,39 @@ rule unmodelled_table:
         "../scripts/outcome_table.py"
 
 
+rule unmodelled_misfit:
+    """The fit's misfit as a warning on the machines the simulator cannot be: each machine's
+    misfit beside what its identified start saves and loses."""
+    input:
+        rows="results/evidence/unmodelled_rows.csv",
+        fits=[f"{root}/identified/sys{s}.json" for _, _, root, s in UNMODELLED_MACHINES],
+    output:
+        csv="results/evidence/unmodelled_misfit.csv",
+        md="results/evidence/unmodelled_misfit.md",
+    log:
+        "results/logs/unmodelled_misfit.log",
+    benchmark:
+        "results/benchmarks/unmodelled_misfit.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.misfit", "control.identification"),
+        machines=[[scope, j, s] for scope, j, _, s in UNMODELLED_MACHINES],
+        cpr=config["simulator"]["plant_extras"]["cpr"],
+        l1=config["model"]["l1"],
+    script:
+        "../scripts/unmodelled_misfit.py"
+
+
 rule evidence_unmodelled:
     """Sub-target: the starts that read the machine on the machines the simulator cannot be."""
     input:
         "results/evidence/unmodelled.md",
+        "results/evidence/unmodelled_misfit.md",
 
 
 rule evidence_twin:

@@ -250,6 +250,16 @@ UNMODELLED_SCOPES = {
 }
 
 
+# The machines of the unmodelled table, (scope, study index, root, system): each study root's
+# machines that have validation pairs, in the order of the table's studies.
+UNMODELLED_MACHINES = [
+    (scope, j, root, s)
+    for scope, (_, roots) in UNMODELLED_SCOPES.items()
+    for j, root in enumerate(roots)
+    for s in sorted({s for s, _ in validation(root)})
+]
+
+
 def unmodelled_methods(scope):
     """The starts of the unmodelled table (every scope has them all)."""
     return UNMODELLED_METHODS

@@ -47,6 +47,7 @@ from ..learning.identify import fit_burner_run, fit_prior, fit_structures, fitte
 from ..learning.virtual import machine_entry
 from ..study.baselines import drive_start
 from ..study.config import validate
+from ..study.misfit import MISFIT_WARNING, misfit_sigmas
 from ..study.pairs import make_plant, pair_config, pair_record, plant_structure, run_pair
 from ..study.runfile import dumps
 from ..study.twin import twin_plant
@@ -67,7 +68,6 @@ MACHINE_KIND = "hotstart machine"
 STATE_KIND = "hotstart commissioning state"
 # The starts: the study measures twin best (docs/evidence.md); network needs a study's model.
 STARTS = ("twin", "identified", "network", "benchmark")
-MISFIT_WARNING = 2.0  # rms misfit over the measurement's standard deviation that warns
 
 
 class SolveFailed(RuntimeError):
@@ -229,9 +229,9 @@ def fit_warnings(study: Study, fit: dict) -> list[str]:
     sigma = measurement_std(int(sim["plant_extras"]["cpr"]), study.model.l1)
     out = []
     delay = int(fit["delay_ticks"])
-    rms = float(fit["rms"][str(delay)])
-    if rms > MISFIT_WARNING * sigma:
-        out.append(f"misfit: the fitted run misses the measured one by {rms / sigma:.2f} "
+    misfit = misfit_sigmas(fit, sigma)
+    if misfit > MISFIT_WARNING:
+        out.append(f"misfit: the fitted run misses the measured one by {misfit:.2f} "
                    f"measurement standard deviations (rms), above {MISFIT_WARNING}: the model "
                    f"class may not fit this machine")
     prior = fit_prior(study.fit_config)
