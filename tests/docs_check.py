@@ -42,6 +42,7 @@ SAMPLES = {
     "substeps": ["1", "2"], "structure": ["d2_k10_play_lag_enc"], "lam": ["0.5"],
     "part": ["p"], "name": ["fig8_hotstart"], "figure": ["table1_intervals"],
     "ext": ["png"], "setting": ["base"], "unit": ["splits"], "member": ["1"], "size": ["5"],
+    "twin": ["twin", "twin_param_network"],
     "root": ["results", "results/evidence/fleets/fleet101", "results/evidence/difficulty/base",
              "results/evidence/difficulty/base/fleets/fleet101",
              "results/evidence/reading/virtual"],

@@ -4,6 +4,7 @@ runs from empty, and each writes the rows and columns its axes of the config ask
 from __future__ import annotations
 
 import itertools
+import json
 
 import pandas as pd
 import pytest
@@ -118,8 +119,13 @@ def test_reading_the_machine(evidence):
         assert set(gap["over"]) == {over} and set(gap["n"]) == {n}, name
     virtual = csv(reading, "virtual_validation.csv")
     assert set(virtual["machines"]) == {EV["reading"]["virtual_machines"]}
-    assert {"identified", "true_model", "param_network",
+    assert {"identified", "true_model", "param_network", "twin_param_network",
             "burner_consistent_informed"} <= set(virtual["method"])
+    choice = csv(reading, "variant_choice.csv")  # the smoke config's chosen is its pick
+    assert list(choice.loc[choice["pick"], "method"]) == EV["reading"]["chosen"]
+    twin_reading = json.loads((evidence / "reading" / "virtual" / "param_network" / "sys1.json")
+                              .read_text())
+    assert twin_reading["source"] == "param_network" and twin_reading["parameters"]
     twin = csv(reading, "twin.csv")
     settings = [f"{name}: {part}" for name in EV["reading"]["twin_settings"]
                 for part in ("machines", "fleets")]

@@ -238,7 +238,9 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # fleets); the twin's runs on every pair of each root (the virtual set's 6 validation pairs)
     "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS + UNMODELLED),
     "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS + UNMODELLED,
-    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 6, "twin_table": 1,
+    # + the twin of the parameter network's reading on the virtual set's 6 validation pairs
+    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 6 + 6, "twin_table": 1,
+    "param_network_reading": 3, "predict_twin_reading": 1,
     "unmodelled_table": 1, "unmodelled_misfit": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1, "variant_choice": 1,
@@ -268,7 +270,7 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # burner_sim_only) on the 10 pairs validated in some split, the hybrid starts of the
     # diagnosis (3 methods x 2 parts x 8 pairs), the prior sweep (6 priors x 2 starts x 8) and
     # each fleet's 8 validation pairs x 9 methods; the hard study's and its fleets' 8 pairs;
-    # identified on the 10 pairs validated in some split and on each fleet's 8; 12 starts on
+    # identified on the 10 pairs validated in some split and on each fleet's 8; 13 starts on
     # the virtual validation set's 6 pairs; the fleet's data: weight 100 and fine-tuned on
     # each split's and fleet's 8, and under each of 2 priors 4 starts (weights 0 and 100,
     # fine-tuned, identified) on the default split's 8; the consistent network on the fraction
@@ -279,7 +281,7 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # the unmodelled table's starts on the 8 pairs of the study's machines at each level.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
-                                      + 12 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
+                                      + 13 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
                                       + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS)
                                       + UNMODELLED_STARTS * 8 * UNMODELLED)
     plan = out.stdout

@@ -6,6 +6,7 @@ import os
 import re
 import shlex
 import sys
+import types
 from pathlib import Path
 
 from snakemake.settings.types import DeploymentMethod
@@ -304,7 +305,7 @@ wildcard_constraints:
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified(-[a-z0-9_]+)?"
-    + r"|param_network|oracle_alpha|twin(_no_alpha)?",
+    + r"|param_network|oracle_alpha|twin(_no_alpha|_param_network)?",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     root=r"results(/evidence/fleets/fleet\d+"
@@ -591,7 +592,8 @@ LEVEL_METHODS = [
 def is_shared(method):
     """Methods whose starts need no split: one run per pair, shared by every study."""
     return (
-        method in ("oracle", "true_model", "param_network", *LAST_ITERATION_METHODS)
+        method
+        in ("oracle", "true_model", "param_network", "twin_param_network", *LAST_ITERATION_METHODS)
         or method.startswith(("drive_model", "identified"))
         or method.endswith("_sim_only")
     )

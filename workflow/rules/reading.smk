@@ -137,19 +137,48 @@ rule predict_identified:
         "../scripts/predict_identified.py"
 
 
+rule param_network_reading:
+    """One machine as the parameter network reads its burner run, written as a fit document
+    (the source of the twin of that reading)."""
+    input:
+        "{root}/predictions/param_network.json",
+    output:
+        "{root}/param_network/sys{system}.json",
+    log:
+        "{root}/logs/param_network_reading/sys{system}.log",
+    benchmark:
+        "{root}/benchmarks/param_network_reading/sys{system}.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=200,
+        runtime=2,
+    params:
+        code=library("base.runtime"),
+        delay=lambda wildcards: fidelity_simulator("consistent", wildcards.root)["consistent"][
+            "delay_ticks"
+        ],
+    script:
+        "../scripts/param_network_reading.py"
+
+
 rule twin_ilc:
     """The benchmark ILC run of one pair on its machine's digital twin: the machine as the fit
-    of its burner run reads it, simulated noise-free (the twin start's source)."""
+    of its burner run reads it (twin), or as the parameter network reads it
+    (twin_param_network), simulated noise-free (the twin start's source)."""
     input:
         **ILC_SOLVERS,
-        fit="{root}/identified/sys{system}.json",
+        fit=twin_fit,
         rollouts=IDENTIFICATION_ROLLOUTS,
     output:
-        "{root}/twin/sys{system}/task{task}.json",
+        "{root}/{twin}/sys{system}/task{task}.json",
     log:
-        "{root}/logs/twin_ilc/sys{system}_task{task}.log",
+        "{root}/logs/{twin}_ilc/sys{system}_task{task}.log",
     benchmark:
-        "{root}/benchmarks/twin_ilc/sys{system}_task{task}.tsv"
+        "{root}/benchmarks/{twin}_ilc/sys{system}_task{task}.tsv"
+    wildcard_constraints:
+        twin="twin|twin_param_network",
     priority: STAGE_PRIORITY["predictions"]
     conda:
         STUDY_ENV
@@ -565,6 +594,34 @@ rule virtual_validation:
         bootstrap=EVIDENCE["bootstrap"],
     script:
         "../scripts/virtual_validation.py"
+
+
+rule predict_twin_reading:
+    """The twin start of the parameter network's reading: the last iteration of the ILC run on
+    the twin of each machine as that network reads it, alpha included."""
+    input:
+        runs=lambda wildcards: [
+            f"{wildcard_root(wildcards)}/twin_param_network/sys{s}/task{int(t):02d}.json"
+            for s, t in twin_reading_pairs(wildcards)
+        ],
+    output:
+        "{study}/predictions/twin_param_network.json",
+    log:
+        "{study}/logs/predict/twin_param_network.log",
+    benchmark:
+        "{study}/benchmarks/predict/twin_param_network.tsv"
+    priority: STAGE_PRIORITY["predictions"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.twin", "study.runfile", "base.runtime"),
+        pairs=twin_reading_pairs,
+    script:
+        "../scripts/predict_twin_reading.py"
 
 
 rule variant_choice:

@@ -27,10 +27,25 @@ VIRTUAL_METHODS = [
     burner_method("consistent", FIDELITY),
     *VARIANT_METHODS,
     "param_network",
+    "twin_param_network",
     "burner_consistent_informed",
     "burner_sim_only",
     "drive_model",
 ]
+# The folders of the twins' runs (twin_ilc), and the reading each is the twin of.
+TWIN_READINGS = {"twin": "identified", "twin_param_network": "param_network"}
+
+
+def twin_fit(wildcards):
+    """The reading a twin's run simulates: the machine's fit or the parameter network's."""
+    return f"{wildcards.root}/{TWIN_READINGS[wildcards.twin]}/sys{wildcards.system}.json"
+
+
+def twin_reading_pairs(wildcards):
+    """The pairs of the twin start of the parameter network's reading: those of the twin's."""
+    return prediction_pairs(types.SimpleNamespace(study=wildcards.study, method="twin"))
+
+
 FLEET_DATA = EVIDENCE["reading"]["fleet_data"]  # the fleet's data, given a fair chance
 REAL_WEIGHT = float(config["network"]["real_weight"])  # today's network's
 
