@@ -246,8 +246,11 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
     # starts among them), from the default split's networks
     virtual = "results/evidence/reading/virtual"
     assert plan.count(f"output: {virtual}/benchmark/sys") == 6
-    # and the 2 network variants and the 2 physics-aware ones
-    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 12
+    # and the 2 network variants, the 2 physics-aware ones and the twin of the parameter
+    # network's reading, whose twin runs on the same 6 pairs
+    assert plan.count(f"output: {virtual}/hotstart/") == 6 * 13
+    assert plan.count(f"output: {virtual}/twin_param_network/sys") == 6
+    assert plan.count(f"output: {virtual}/param_network/sys") == 3
     # the variants: a simulated set of 80 samples in 4 shards of the default set's 20, the
     # ensemble's second member; both from the default split, none at the virtual root
     assert "output: results/simulated/consistent_n80/shard3.npz" in plan

@@ -276,7 +276,7 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # fine-tuned, identified) on the default split's 8; the consistent network on the fraction
     # studies' (2 splits x (10 + 6)), and burner_sim_only then on all 12 pairs.
     # The twin table: twin, twin_no_alpha and oracle_alpha on the 10 pairs validated in some
-    # split, each fleet's 8 and the virtual set's 6 (a part of its 12 starts), and with
+    # split, each fleet's 8 and the virtual set's 6 (a part of its 13 starts), and with
     # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets;
     # the unmodelled table's starts on the 8 pairs of the study's machines at each level.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
