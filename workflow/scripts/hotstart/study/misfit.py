@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import pandas as pd
 
+from .outcome import pooled_saved
+
 # A fit's rms misfit at its delay, in measurement standard deviations, beyond which it warns.
 MISFIT_WARNING = 2.0
 
@@ -14,11 +16,6 @@ def misfit_sigmas(fit: dict, sigma: float) -> float:
     """A fit's rms misfit at its fitted delay in units of ``sigma``, the measurement's standard
     deviation (``control.identification.measurement_std``)."""
     return float(fit["rms"][str(int(fit["delay_ticks"]))]) / float(sigma)
-
-
-def _saved(runs: pd.DataFrame) -> float:
-    """Iterations saved against the benchmark, pooled over ``runs`` (percent)."""
-    return float(100 * (1 - runs["iterations"].sum() / runs["benchmark_iterations"].sum()))
 
 
 def misfit_rows(rows: pd.DataFrame, fits: list[dict], keys: list[tuple[str, int, int]],
@@ -44,11 +41,11 @@ def misfit_rows(rows: pd.DataFrame, fits: list[dict], keys: list[tuple[str, int,
                "warned": bool(misfit > MISFIT_WARNING), "pairs": len(runs),
                "iterations": int(runs["iterations"].sum()),
                "benchmark_iterations": int(runs["benchmark_iterations"].sum()),
-               "saved": _saved(runs), "not_converged": int((~runs["converged"]).sum())}
+               "saved": pooled_saved(runs), "not_converged": int((~runs["converged"]).sum())}
         if reference is not None:
             ref = mine[mine["method"] == reference]
             row["reference_iterations"] = int(ref["iterations"].sum())
-            row["reference_saved"] = _saved(ref)
+            row["reference_saved"] = pooled_saved(ref)
             row["lost_per_pair"] = (row["iterations"] - row["reference_iterations"]) / len(runs)
         out.append(row)
     return pd.DataFrame(out)
@@ -70,7 +67,7 @@ def misfit_markdown(table: pd.DataFrame, start: str = "identified",
         out = [f"{len(warned)} of {len(g)}",
                f"{g['misfit_sigmas'].min():.2f}-{g['misfit_sigmas'].max():.2f}"]
         for part in (warned, calm):  # pooled over the part's pairs
-            out.append("" if part.empty else f"{_saved(part):.1f}%")
+            out.append("" if part.empty else f"{pooled_saved(part):.1f}%")
         if has_ref:
             for part in (warned, calm):
                 lost = part["iterations"].sum() - part["reference_iterations"].sum()

@@ -48,8 +48,9 @@ def scope_rows(scopes: list[dict], runs: dict) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True)
 
 
-def _saved(g: pd.DataFrame) -> float:
-    return 100 * (1 - g["iterations"].sum() / g["benchmark_iterations"].sum())
+def pooled_saved(g: pd.DataFrame) -> float:
+    """Iterations saved against the benchmark, pooled over the rows' pairs (percent)."""
+    return float(100 * (1 - g["iterations"].sum() / g["benchmark_iterations"].sum()))
 
 
 def outcome_summary(rows: pd.DataFrame, level: float = 0.95) -> pd.DataFrame:
@@ -63,11 +64,11 @@ def outcome_summary(rows: pd.DataFrame, level: float = 0.95) -> pd.DataFrame:
 
     out = []
     for (scope, method), g in rows.groupby(["scope", "method"], sort=False):
-        per_study = [_saved(s) for _, s in g.groupby("study", sort=True)]
+        per_study = [pooled_saved(s) for _, s in g.groupby("study", sort=True)]
         mean, _, lo, hi = t_interval(per_study, level)
         out.append({
             "scope": scope, "method": method, "pairs": len(g),
-            "iterations_saved": _saved(g),
+            "iterations_saved": pooled_saved(g),
             "studies": len(per_study), "saved_mean": mean, "saved_low": lo, "saved_high": hi,
             "first_trial": int((g["iterations"] == 1).sum()),
             "not_converged": int((~g["converged"]).sum()),
