@@ -7,7 +7,7 @@ import sys
 import pandas as pd
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, copy_workflow
 
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from breakdown import (  # noqa: E402
@@ -79,3 +79,25 @@ def test_a_recorded_command_is_reported(tmp_path, capsys):
     report(out, tmp_path / "results")
     text = capsys.readouterr().out
     assert "1 jobs finished" in text and "main Snakemake process" in text
+
+
+def test_a_part_is_priced_by_its_planned_jobs_and_the_recorded_seconds(tmp_path):
+    """benchmarks/plan_parts.py: a dry run's job stats per rule, priced by hand-made benchmark
+    files; a rule with no record is counted apart."""
+    from plan_parts import part_table, planned_jobs, recorded_seconds, summary
+
+    (tmp_path / "work").mkdir()
+    work = copy_workflow(tmp_path / "work")
+    jobs = planned_jobs(work, ["results/benchmark/sys1/task01.json"])
+    assert jobs["benchmark_ilc"] == 1 and jobs["build_solver"] >= 1  # from empty: the solvers
+    bench = tmp_path / "results" / "benchmarks"
+    for name, s in (("hotstart_ilc/a.tsv", 0.5), ("hotstart_ilc/b.tsv", 0.7),
+                    ("hotstart_ilc/c.tsv", 1.5)):
+        (bench / name).parent.mkdir(parents=True, exist_ok=True)
+        (bench / name).write_text(f"s\th:m:s\tmax_rss\n{s}\t0:00:01\t10\n")
+    seconds = recorded_seconds([tmp_path / "results"])
+    assert seconds.loc["hotstart_ilc", "recorded"] == 3
+    table = part_table("p", {"hotstart_ilc": 10, "other": 2}, seconds)
+    row = summary(table).loc["p"]
+    assert row["jobs"] == 12 and row["hotstart_ilc"] == 10 and row["jobs_unrecorded"] == 2
+    assert row["est_job_s"] == pytest.approx(9.0) and row["est_median_s"] == pytest.approx(7.0)
