@@ -141,6 +141,14 @@ def test_reading_the_machine(evidence):
     assert set(fleet_data["setting"]) == {"default", *EV["reading"]["fleet_data"]["priors"]}
     fraction = csv(reading, "consistent_fraction.csv")
     assert set(fraction["tasks_per_system"]) == set(EV["fraction_tasks"])
+    wrong = csv(reading, "wrong_priors.csv")  # 4 starts at each of the default and 2 priors
+    priors = EV["reading"]["fleet_data"]["priors"]
+    assert list(wrong["setting"]) == [n for n in ("default", *priors) for _ in range(4)]
+    assert set(wrong["method"]) >= {"param_network", *[f"param_network-{p}" for p in priors]}
+    assert wrong["pairs"].eq(8).all() and wrong["saved"].between(-1000, 100).all()
+    assert wrong.loc[wrong["setting"] == "delay1", "delay_ticks"].eq(1).all()
+    own = wrong[wrong["method"] == wrong["identified"]]
+    assert len(own) == 3 and own["minus_identified"].eq(0).all()
 
 
 def test_every_figure_of_the_evidence_is_drawn(evidence):

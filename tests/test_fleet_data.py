@@ -300,3 +300,52 @@ def test_informed_network_jobs_on_the_smoke_study(smoke):
     split = json.loads((smoke / "results" / "split.json").read_text())
     assert len(doc["pairs"]) == len(split["validation"])
     assert doc["method"] == "burner_consistent_informed" and len(doc["pairs"][0]["p"]) == 4
+
+
+def test_wrong_prior_table_by_hand():
+    """Each start against identified under its own prior and against itself at the default
+    prior, worked out by hand on 4 pairs whose benchmark converges after 4 iterations."""
+    from hotstart.study.wrong_priors import wrong_prior_markdown, wrong_prior_table
+
+    pairs = [(1, t) for t in range(1, 5)]
+    benchmark = {p: run(4, first=1.0) for p in pairs}
+    its = {"net": 3, "big": 2, "par": 2, "id": 1, "net-x": 4, "big-x": 3, "par-x": 11, "id-x": 1}
+    hot = {m: {p: run(i) for p in pairs} for m, i in its.items()}
+
+    def setting(name: str, tail: str, delay: int) -> dict:
+        return {"name": name, "prior": {"T_lag": [2e-3, 5e-4], "delay_ticks": delay},
+                "identified": f"id{tail}",
+                "starts": [[f"net{tail}", "today's"], [f"big{tail}", "big"],
+                           [f"par{tail}", "param_network"], [f"id{tail}", "identified"]]}
+
+    table = wrong_prior_table(benchmark, hot, [setting("default", "", 2), setting("x", "-x", 1)],
+                              200, 1, 0.95)
+    row = table.set_index(["setting", "label"])
+    assert row.loc[("default", "big"), "saved"] == 50  # 2 of 4 iterations each
+    assert row.loc[("default", "today's"), "minus_identified"] == -50  # 25 against 75
+    assert row.loc[("x", "today's"), "saved"] == 0
+    assert row.loc[("x", "big"), "minus_default_prior"] == -25
+    assert row.loc[("x", "param_network"), "saved"] == -175  # 11 (never converged) against 4
+    assert row.loc[("x", "param_network"), "not_converged"] == 4
+    assert row.loc[("x", "identified"), "minus_default_prior"] == 0
+    assert row.loc[("x", "big"), "minus_identified_high"] == -50  # every pair alike
+    md = wrong_prior_markdown(table)
+    assert "| x (lag 2 ms, delay 1) | big | 25 [25, 25] | -50 [-50, -50] | -25 [-25, -25] |" in md
+    assert "| default (lag 2 ms, delay 2) | identified | 75 [75, 75] |  |  |" in md
+
+
+def test_dry_run_plans_the_larger_networks_under_wrong_priors(tmp_path):
+    root = copy_workflow(tmp_path)
+    out = snakemake(root, "-n", "evidence_wrong_priors", "--configfile", "config/smoke.yaml")
+    plan = out.stdout
+    for prior in ("lag2", "delay1"):  # fleet_data/priors, at the smoke variants' 80 samples
+        assert f"output: results/models/network_consistent-{prior}_n80.pt" in plan
+        assert f"output: results/simulated/consistent-{prior}_n80/shard3.npz" in plan
+        assert f"output: results/models/param_network-{prior}.pt" in plan
+        assert f"output: results/hotstart/param_network-{prior}/sys1/task01.json" in plan
+    assert "output: results/hotstart/burner_consistent_n80/sys1/task01.json" in plan
+    assert "output: results/predictions/param_network.json" in plan
+    assert "param_network-lag5" not in plan
+    # the delay of the prior: the parameter network under delay1 controls with one tick
+    block = plan.split("output: results/predictions/param_network-delay1.json")[0]
+    assert "results/solvers/drive_control_step_d1_rk" in block.rsplit("rule ", 1)[1]

@@ -206,12 +206,15 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # and the consistent network of each fraction study
     # + the twin starts (twin, twin_no_alpha, oracle_alpha) of each root: the study's, each
     # fleet's, the virtual set's and the twin setting's (all_x1.3: HARD and its fleets)
+    # + the twin at each level; the wrong-prior table's 80-sample networks at 3 priors
     "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4
-    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED,  # + the twin at each level
+    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED + 3,
     # 6 priors, each fleet's two fidelities, the hard study's three
-    "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4,  # + 80 samples
+    # + 80 samples, and 80 under each of fleet_data's 2 priors (the wrong-prior table)
+    "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4 + 2 * 4,
     # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
-    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4,
+    # + the 80-sample network under each of fleet_data's 2 priors
+    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4 + 2,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
     "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED) + 6,
     "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 3,
@@ -250,10 +253,11 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # under each of the 2 priors of fleet_data/priors on the default split (also identified
     # under them, on the study's 3 machines); weight 0 and today's 10 are networks already
     "train_network_weighted": 2 + FLEETS + 2, "fine_tune_network": 2 + FLEETS + 2,
-    "fleet_data": 1, "consistent_fraction": 1,
+    "fleet_data": 1, "consistent_fraction": 1, "wrong_priors": 1,
     # the physics-aware variants on the virtual validation set (the default split's; not chosen
-    # in smoke): the physics head, the informed network with a fit of each simulated machine
-    "train_param_network": 1, "predict_param_network": 1, "identify_simulated": 2,
+    # in smoke): the physics head, the informed network with a fit of each simulated machine;
+    # the physics head under each of fleet_data's 2 priors, on the study's machines at all 3
+    "train_param_network": 1 + 2, "predict_param_network": 1 + 3, "identify_simulated": 2,
     "train_network_informed": 1, "predict_informed": 1, "fig_gap": 1,
 }
 
@@ -278,12 +282,13 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # The twin table: twin, twin_no_alpha and oracle_alpha on the 10 pairs validated in some
     # split, each fleet's 8 and the virtual set's 6 (a part of its 13 starts), and with
     # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets;
-    # the unmodelled table's starts on the 8 pairs of the study's machines at each level.
+    # the unmodelled table's starts on the 8 pairs of the study's machines at each level; the
+    # wrong-prior table's 80-sample network and the physics head at 3 priors on the default 8.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
                                       + 13 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
                                       + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS)
-                                      + UNMODELLED_STARTS * 8 * UNMODELLED)
+                                      + UNMODELLED_STARTS * 8 * UNMODELLED + 6 * 8)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

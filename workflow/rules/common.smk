@@ -305,15 +305,15 @@ wildcard_constraints:
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
     + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified(-[a-z0-9_]+)?"
-    + r"|param_network|oracle_alpha|twin(_no_alpha|_param_network)?",
+    + r"|param_network(-[a-z0-9_]+)?|oracle_alpha|twin(_no_alpha|_param_network)?",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     root=r"results(/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
     # the prior-shift sweep's names spelled out: a name does not swallow a suffix such as _w100
-    fidelity=r"approximate|plant|consistent(_n\d+"
-    + "".join(f"|-{re.escape(name)}" for name in config["evidence"]["priors"])
-    + ")?",
+    fidelity=r"approximate|plant|consistent(-("
+    + "|".join(re.escape(name) for name in config["evidence"]["priors"])
+    + r"))?(_n\d+)?",
     weight=r"\d+",
     fit=r"identified(-[a-z0-9_]+)?",
     lam=r"[0-9.]+",
@@ -456,14 +456,14 @@ PRIORS = config["evidence"]["priors"]  # the prior-shift sweep's fidelities cons
 
 def fidelity_simulator(fidelity, root="results"):
     """The simulator section of a fidelity (with its priors, for consistent-{name};
-    consistent_n{samples}: the consistent simulator's set of that size, in shards of the
-    default set's size, whose first ones are the default set's samples)."""
-    m = re.fullmatch(r"consistent_n(\d+)", fidelity)
+    consistent_n{samples}, consistent-{name}_n{samples}: the consistent simulator's set of that
+    size, in shards of the default set's size, whose first ones are the default set's samples)."""
+    m = re.fullmatch(r"(consistent(?:-[a-z0-9_]+)?)_n(\d+)", fidelity)
     if m is None:
         return with_prior(root_config(root)["simulator"], fidelity, PRIORS)
-    sim = with_prior(root_config(root)["simulator"], "consistent", PRIORS)
+    sim = with_prior(root_config(root)["simulator"], m[1], PRIORS)
     per_shard = int(sim["samples"]) // int(sim["shards"])
-    return {**sim, "samples": int(m[1]), "shards": int(m[1]) // per_shard}
+    return {**sim, "samples": int(m[2]), "shards": int(m[2]) // per_shard}
 
 
 def simulator_settings(root, fidelity):
@@ -592,9 +592,8 @@ LEVEL_METHODS = [
 def is_shared(method):
     """Methods whose starts need no split: one run per pair, shared by every study."""
     return (
-        method
-        in ("oracle", "true_model", "param_network", "twin_param_network", *LAST_ITERATION_METHODS)
-        or method.startswith(("drive_model", "identified"))
+        method in ("oracle", "true_model", "twin_param_network", *LAST_ITERATION_METHODS)
+        or method.startswith(("drive_model", "identified", "param_network"))
         or method.endswith("_sim_only")
     )
 
@@ -890,6 +889,7 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/virtual_validation.md",
     "results/evidence/reading/variant_choice.md",
     "results/evidence/reading/fleet_data.md",
+    "results/evidence/reading/wrong_priors.md",
     "results/evidence/reading/consistent_fraction.md",
     "results/evidence/reading/gap.png",
     "results/evidence/reading/twin.md",

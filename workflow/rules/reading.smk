@@ -316,6 +316,38 @@ rule fleet_data:
         "../scripts/fleet_data.py"
 
 
+rule wrong_priors:
+    """The larger networks under wrong priors (default split): the consistent network of the
+    largest simulated set and the parameter network under each prior of fleet_data/priors,
+    beside today's consistent network and identified under the same prior."""
+    input:
+        unpack(lambda wildcards: study_runs("results", WRONG_PRIOR_METHODS)),
+    output:
+        csv=report(
+            "results/evidence/reading/wrong_priors.csv",
+            caption="../report/wrong_priors.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/wrong_priors.md",
+    log:
+        "results/logs/wrong_priors.log",
+    benchmark:
+        "results/benchmarks/wrong_priors.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.wrong_priors", "study.table1", "study.runfile", "base.runtime"),
+        pairs=validation("results"),
+        settings=WRONG_PRIOR_SETTINGS,
+        bootstrap=EVIDENCE["bootstrap"],
+    script:
+        "../scripts/wrong_priors.py"
+
+
 rule consistent_fraction:
     """The consistent network against the training tasks per training system, beside the
     network of the simulated set alone: do more real pairs help it?"""
@@ -357,17 +389,22 @@ rule consistent_fraction:
 
 rule train_param_network:
     """The physics head: a network that reads a machine's parameters from its burner run,
-    trained on a study root's consistent simulated set."""
+    trained on a study root's consistent simulated set (under a prior of evidence/priors: its
+    set under that prior)."""
     input:
-        simulated=lambda wildcards: shard_files(wildcards.root, "consistent"),
+        simulated=lambda wildcards: shard_files(
+            wildcards.root, prior_fidelity(wildcards.prior.removeprefix("-"))
+        ),
     output:
-        model="{root}/models/param_network.pt",
-        curves="{root}/models/param_network_loss.csv",
-        metrics="{root}/models/param_network.json",
+        model="{root}/models/param_network{prior}.pt",
+        curves="{root}/models/param_network{prior}_loss.csv",
+        metrics="{root}/models/param_network{prior}.json",
     log:
-        "{root}/logs/train_param_network.log",
+        "{root}/logs/train_param_network{prior}.log",
     benchmark:
-        "{root}/benchmarks/train_param_network.tsv"
+        "{root}/benchmarks/train_param_network{prior}.tsv"
+    wildcard_constraints:
+        prior=PRIOR_SUFFIX,
     priority: STAGE_PRIORITY["models"]
     conda:
         STUDY_ENV
@@ -382,7 +419,7 @@ rule train_param_network:
             "learning.burner_data",
             "base.runtime",
         ),
-        config=identification_config,
+        config=param_network_config,
         network=param_network_settings,
     script:
         "../scripts/train_param_network.py"
@@ -390,19 +427,24 @@ rule train_param_network:
 
 rule predict_param_network:
     """The physics head's start of every pair of a study root: the consistent labels' control
-    step on each machine as the parameter network reads its burner run."""
+    step on each machine as the parameter network reads its burner run (at the delay of its
+    prior)."""
     input:
-        model=lambda wildcards: f"{network_root(wildcards.root)}/models/param_network.pt",
+        model=lambda wildcards: (
+            f"{network_root(wildcards.root)}/models/param_network{wildcards.prior}.pt"
+        ),
         burner=root_burner_runs,
         drive=lambda wildcards: drive_solver(
-            fidelity_simulator("consistent", wildcards.root)["consistent"]["delay_ticks"]
+            param_network_config(wildcards)["simulator"]["consistent"]["delay_ticks"]
         ),
     output:
-        "{root}/predictions/param_network.json",
+        "{root}/predictions/param_network{prior}.json",
     log:
-        "{root}/logs/predict/param_network.log",
+        "{root}/logs/predict/param_network{prior}.log",
     benchmark:
-        "{root}/benchmarks/predict/param_network.tsv"
+        "{root}/benchmarks/predict/param_network{prior}.tsv"
+    wildcard_constraints:
+        prior=PRIOR_SUFFIX,
     priority: STAGE_PRIORITY["predictions"]
     conda:
         STUDY_ENV
@@ -422,7 +464,7 @@ rule predict_param_network:
         pairs=identified_pairs,
         tasks=config["tasks"],
         systems=root_systems_param,
-        config=identification_config,
+        config=param_network_config,
     script:
         "../scripts/predict_param_network.py"
 
@@ -871,6 +913,12 @@ rule evidence_fleet_data:
     input:
         "results/evidence/reading/fleet_data.md",
         "results/evidence/reading/consistent_fraction.md",
+
+
+rule evidence_wrong_priors:
+    """Sub-target: the larger networks under wrong priors."""
+    input:
+        "results/evidence/reading/wrong_priors.md",
 
 
 rule evidence_reading:

@@ -94,6 +94,29 @@ FLEET_DATA_METHODS = [
     for s in FLEET_DATA_SETTINGS
     for m in dict.fromkeys([*s["network"], s["sim_only"], s["identified"], s["drive"]])
 ]
+# The larger networks under wrong priors (the wrong_priors table, default split): under the
+# default prior and each prior of fleet_data/priors, today's consistent network, the consistent
+# network of the largest simulated set of the variants and the parameter network, each learned on
+# simulated sets drawn from that prior, beside identified under the same prior.
+WRONG_PRIOR_SAMPLES = max(int(n) for n in VARIANTS["samples"])
+WRONG_PRIOR_SETTINGS = [
+    {
+        "name": prior or "default",
+        "prior": fidelity_simulator(prior_fidelity(prior))["consistent"],
+        "identified": f"identified-{prior}" if prior else "identified",
+        "starts": [
+            [weight_method(REAL_WEIGHT, prior), "consistent network (today's)"],
+            [
+                f"burner_{prior_fidelity(prior)}_n{WRONG_PRIOR_SAMPLES}",
+                f"consistent network, {WRONG_PRIOR_SAMPLES:,} simulated samples",
+            ],
+            [f"param_network-{prior}" if prior else "param_network", "param_network"],
+            [f"identified-{prior}" if prior else "identified", "identified"],
+        ],
+    }
+    for prior in FLEET_DATA_PRIORS
+]
+WRONG_PRIOR_METHODS = [m for s in WRONG_PRIOR_SETTINGS for m, _ in s["starts"]]
 # The starts of the gap table (named as the predictions name them, then as Table I labels them):
 # the references, identified, today's consistent network and the variants the virtual
 # validation chose (evidence/reading/chosen), the fleet's data at the default prior (real pairs
@@ -376,6 +399,18 @@ def simulated_fit_rollouts(wildcards):
 def simulated_fit_sensitivities(wildcards):
     """The compiled sensitivities of the fit at the consistent simulator's delay."""
     return [sensitivity(s) for s in simulated_fit_structures(wildcards)]
+
+
+# The parameter network's names: param_network, and param_network-{name} under a prior of
+# evidence/priors (trained on the consistent simulated set under that prior).
+PRIOR_SUFFIX = "|".join(["", *[f"-{re.escape(name)}" for name in PRIORS]])
+
+
+def param_network_config(wildcards):
+    """The config parts the parameter network of a job depends on: the fit's, under the job's
+    prior (its simulated set's)."""
+    prior = wildcards.prior.removeprefix("-")
+    return identification_settings(wildcards.root, f"identified-{prior}" if prior else "identified")
 
 
 def param_network_settings(wildcards):

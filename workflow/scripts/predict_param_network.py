@@ -34,7 +34,7 @@ steps = {net.delay_ticks: DriveControlStep(
 pairs = [(int(s), int(t)) for s, t in params.pairs]
 geometry = (model.l1, model.l2)  # the slider the rig measures: the encoder through P-hat
 doc = {**predict_true_model(steps, machines, pairs, params.tasks, geometry),
-       "method": "param_network",
+       "method": "param_network" + snakemake.wildcards.prior,  # noqa: F821
        "read": {str(s): dict(zip(net.prior.names, parameter_values(m, net.prior.names).tolist(),
                                  strict=True)) for s, m in sorted(machines.items())}}
 write_atomic(snakemake.output[0], json.dumps(doc) + "\n")  # noqa: F821

@@ -10,11 +10,11 @@ default prior (what the wrong prior costs it).
 
 from __future__ import annotations
 
-import numpy as np
 import pandas as pd
 
 from .evidence import level_label
-from .table1 import iterations, table1
+from .paired import PairedSavings, interval_cell, prior_label
+from .table1 import table1
 
 
 def _starts(setting: dict, weights: list[float], epochs: int | None) -> list[tuple[str, str]]:
@@ -37,20 +37,8 @@ def fleet_data_table(benchmark: dict, hot: dict[str, dict], settings: list[dict]
     motion and the runs that never converged. ``settings``: name, network (the methods at each
     of ``weights``, then the fine-tuned one), identified, drive, sim_only, prior; ``epochs``: the
     fine-tuned network's epochs by setting name."""
-    pairs = sorted(benchmark)
-    rng = np.random.default_rng(int(seed))
-    draws = rng.integers(0, len(pairs), size=(int(samples), len(pairs)))
-    it_b = np.array([iterations(benchmark[p]) for p in pairs], dtype=float)
-
-    def saving(method: str) -> tuple[float, np.ndarray]:
-        it_h = np.array([iterations(hot[method][p]) for p in pairs], dtype=float)
-        whole = 100 * (1 - it_h.sum() / it_b.sum())
-        return whole, 100 * (1 - it_h[draws].sum(axis=1) / it_b[draws].sum(axis=1))
-
-    def interval(key: str, value: float, boot: np.ndarray) -> dict[str, float]:
-        return {key: value, f"{key}_low": float(np.percentile(boot, 50 * (1 - level))),
-                f"{key}_high": float(np.percentile(boot, 50 * (1 + level)))}
-
+    paired = PairedSavings(benchmark, hot, samples, seed, level)
+    pairs, saving, interval = paired.pairs, paired.saving, paired.interval
     motion = table1(benchmark, hot, paper=False).set_index(["method", "metric", "system"])["value"]
     default = _starts(settings[0], weights, epochs.get(settings[0]["name"]))
     rows = []
@@ -72,22 +60,16 @@ def fleet_data_table(benchmark: dict, hot: dict[str, dict], settings: list[dict]
     return pd.DataFrame(rows)
 
 
-def _cell(row: pd.Series, key: str, sign: bool = False) -> str:
-    fmt = "+.0f" if sign else ".0f"
-    return (f"{row[key]:{fmt}} [{row[f'{key}_low']:{fmt}}, {row[f'{key}_high']:{fmt}}]")
-
-
 def fleet_data_markdown(table: pd.DataFrame) -> str:
     """The fleet-data table as Markdown, a block of rows per prior."""
     head = ["prior", "start", "iterations saved", "minus the simulated set alone",
             "minus the same start at the default prior", "initial motion", "not converged"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for _, r in table.iterrows():
-        prior = (f"{r['setting']} (lag {1e3 * r['T_lag']:g} ms, delay {int(r['delay_ticks'])})")
         same = r["setting"] == table["setting"].iloc[0]
-        lines.append(f"| {prior} | {r['label']} | {_cell(r, 'saved')} | "
-                     f"{_cell(r, 'minus_sim_only', True)} | "
-                     f"{'' if same else _cell(r, 'minus_default_prior', True)} | "
+        lines.append(f"| {prior_label(r)} | {r['label']} | {interval_cell(r, 'saved')} | "
+                     f"{interval_cell(r, 'minus_sim_only', True)} | "
+                     f"{'' if same else interval_cell(r, 'minus_default_prior', True)} | "
                      f"{r['initial_motion']:.0f} | {int(r['not_converged'])} |")
     r0 = table.iloc[0]
     note = (f"Percent (pooled) on the default split's {int(r0['pairs'])} validation pairs. "
