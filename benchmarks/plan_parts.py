@@ -114,9 +114,7 @@ def main() -> None:
                         help="only summarize the rows of an earlier --out")
     args = parser.parse_args()
     if args.summary:
-        rows = pd.read_csv(args.summary)
-        rows["est_median_s"] = rows["jobs"] * rows["median_s"]
-        print(summary(rows).round(0).to_string())
+        print(summary(pd.read_csv(args.summary)).round(0).to_string())
         return
     missing = [str(f) for f in args.results if not f.is_dir()]
     if missing:

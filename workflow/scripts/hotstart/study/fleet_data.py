@@ -12,9 +12,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .evidence import level_label
 from .paired import PairedSavings, interval_cell, prior_label
-from .table1 import table1
 
 
 def _starts(setting: dict, weights: list[float], epochs: int | None) -> list[tuple[str, str]]:
@@ -38,25 +36,13 @@ def fleet_data_table(benchmark: dict, hot: dict[str, dict], settings: list[dict]
     of ``weights``, then the fine-tuned one), identified, drive, sim_only, prior; ``epochs``: the
     fine-tuned network's epochs by setting name."""
     paired = PairedSavings(benchmark, hot, samples, seed, level)
-    pairs, saving, interval = paired.pairs, paired.saving, paired.interval
-    motion = table1(benchmark, hot, paper=False).set_index(["method", "metric", "system"])["value"]
     default = _starts(settings[0], weights, epochs.get(settings[0]["name"]))
     rows = []
     for s in settings:
-        base, base_boot = saving(s["sim_only"])
         for (method, label), (ref, _) in zip(_starts(s, weights, epochs.get(s["name"])), default,
                                              strict=True):
-            value, boot = saving(method)
-            ref_value, ref_boot = saving(ref)
-            rows.append({"setting": s["name"], "label": label, "method": method,
-                         "T_lag": s["prior"]["T_lag"][0], "delay_ticks": s["prior"]["delay_ticks"],
-                         "pairs": len(pairs), **interval("saved", value, boot),
-                         **interval("minus_sim_only", value - base, boot - base_boot),
-                         **interval("minus_default_prior", value - ref_value, boot - ref_boot),
-                         "initial_motion": float(motion[(method, "initial_motion", "pooled")]),
-                         "not_converged": sum(not hot[method][p]["converged"] for p in pairs),
-                         "interval": f"bootstrap over the {len(pairs)} validation pairs, "
-                                     f"{level_label(level)}"})
+            rows.append(paired.row(s, method, label, {"minus_sim_only": s["sim_only"],
+                                                      "minus_default_prior": ref}))
     return pd.DataFrame(rows)
 
 

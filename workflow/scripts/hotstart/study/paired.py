@@ -8,12 +8,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .table1 import iterations
+from .evidence import level_label
+from .table1 import iterations, table1
 
 
 class PairedSavings:
     """Pooled iterations saved on the pairs of ``benchmark`` by each start of ``hot``, with
-    ``samples`` bootstrap draws of the pairs (seeded by ``seed``) shared by every start."""
+    ``samples`` bootstrap draws of the pairs (seeded by ``seed``) shared by every start, and
+    the table rows that hold them."""
 
     def __init__(self, benchmark: dict, hot: dict[str, dict], samples: int, seed: int,
                  level: float) -> None:
@@ -22,6 +24,8 @@ class PairedSavings:
         rng = np.random.default_rng(int(seed))
         self.draws = rng.integers(0, len(self.pairs), size=(int(samples), len(self.pairs)))
         self.it_b = np.array([iterations(benchmark[p]) for p in self.pairs], dtype=float)
+        self.motion = table1(benchmark, hot, paper=False).set_index(
+            ["method", "metric", "system"])["value"]
 
     def saving(self, method: str) -> tuple[float, np.ndarray]:
         """The start's pooled saving (percent) and its value in each draw."""
@@ -40,6 +44,23 @@ class PairedSavings:
         value, boot = self.saving(method)
         ref_value, ref_boot = self.saving(reference)
         return self.interval(key, value - ref_value, boot - ref_boot)
+
+    def row(self, setting: dict, method: str, label: str, differences: dict[str, str]) -> dict:
+        """A start's table row under a setting (name, prior: T_lag, delay_ticks): its saving
+        and, per key of ``differences``, its paired difference to that start, each with its
+        interval; its initial motion and the runs that never converged."""
+        value, boot = self.saving(method)
+        row = {"setting": setting["name"], "label": label, "method": method,
+               "T_lag": setting["prior"]["T_lag"][0],
+               "delay_ticks": setting["prior"]["delay_ticks"], "pairs": len(self.pairs),
+               **self.interval("saved", value, boot)}
+        for key, reference in differences.items():
+            row.update(self.difference(key, method, reference))
+        return {**row,
+                "initial_motion": float(self.motion[(method, "initial_motion", "pooled")]),
+                "not_converged": sum(not self.hot[method][p]["converged"] for p in self.pairs),
+                "interval": f"bootstrap over the {len(self.pairs)} validation pairs, "
+                            f"{level_label(self.level)}"}
 
 
 def interval_cell(row: pd.Series, key: str, sign: bool = False) -> str:

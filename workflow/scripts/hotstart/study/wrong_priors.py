@@ -6,9 +6,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .evidence import level_label
 from .paired import PairedSavings, interval_cell, prior_label
-from .table1 import table1
 
 
 def wrong_prior_table(benchmark: dict, hot: dict[str, dict], settings: list[dict],
@@ -19,23 +17,11 @@ def wrong_prior_table(benchmark: dict, hot: dict[str, dict], settings: list[dict
     motion and the runs that never converged. ``settings``: name, prior (T_lag, delay_ticks),
     identified (a method), starts ([method, label], the same labels in every setting)."""
     paired = PairedSavings(benchmark, hot, samples, seed, level)
-    motion = table1(benchmark, hot, paper=False).set_index(["method", "metric", "system"])["value"]
-    default = dict((label, method) for method, label in settings[0]["starts"])
-    rows = []
-    for s in settings:
-        for method, label in s["starts"]:
-            value, boot = paired.saving(method)
-            rows.append({"setting": s["name"], "label": label, "method": method,
-                         "identified": s["identified"], "T_lag": s["prior"]["T_lag"][0],
-                         "delay_ticks": s["prior"]["delay_ticks"],
-                         "pairs": len(paired.pairs), **paired.interval("saved", value, boot),
-                         **paired.difference("minus_identified", method, s["identified"]),
-                         **paired.difference("minus_default_prior", method, default[label]),
-                         "initial_motion": float(motion[(method, "initial_motion", "pooled")]),
-                         "not_converged": sum(not hot[method][p]["converged"]
-                                              for p in paired.pairs),
-                         "interval": f"bootstrap over the {len(paired.pairs)} validation pairs, "
-                                     f"{level_label(level)}"})
+    default = {label: method for method, label in settings[0]["starts"]}
+    rows = [{**paired.row(s, method, label, {"minus_identified": s["identified"],
+                                             "minus_default_prior": default[label]}),
+             "identified": s["identified"]}
+            for s in settings for method, label in s["starts"]]
     return pd.DataFrame(rows)
 
 
