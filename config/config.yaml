@@ -446,13 +446,19 @@ evidence:
     variants: {samples: [3000, 10000], ensemble: 5}
     # The pick (virtual_validation.md, paired difference to today's network [bootstrap 95%]):
     # 3000 samples 21 [18, 25], 10000 samples 23 [20, 27], the ensemble of 5 seeds 2 [0.3, 4];
-    # measured after them, the physics head 22 [19, 26], the informed network 10 [6, 14].
+    # measured after them, the physics head 22 [19, 26], the informed network 10 [6, 14]
+    # (13 [9, 17] with the fits' exact Jacobian: docs/evidence.md, "The physics-aware variants").
     chosen: [burner_consistent_n3000, burner_consistent_n10000, burner_consistent_ensemble5,
              param_network, burner_consistent_informed]
     # The twin start (evidence_twin): beside the study's machines, the fleets and the virtual
     # machines, the twin table runs at these difficulty settings (the calibrated one, and the
     # level with trial-to-trial variation), on the study's machines and the setting's fleets.
     twin_settings: [all_x1.3, all_x1.3_rig0.25]
+    # Repeated burner runs (evidence_repeats): at each setting of `settings` (with trial-to-trial
+    # variation), identified_k{k} fits the average of k burner runs, weighted by the error of
+    # that average as their spread estimates it (learning/repeats.py), beside identified (one
+    # run, the encoder's rounding assumed). Written before any of its results.
+    repeats: {k: [2, 4], settings: [all_x1.3_rig0.25]}
     # The fleet's data, given a fair chance (evidence_fleet_data): the consistent network at each
     # weight of the real pairs in `real_weights` (relative to a simulated sample; 0 is the network
     # of the simulated set alone, burner_sim_only; network/real_weight is today's network), and

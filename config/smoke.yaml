@@ -41,4 +41,4 @@ evidence:
                         cogging_0.1, delay_frac0.25, delay_frac0.75],
                methods: [identified, twin], fleet_seeds: []}
   reading: {virtual_machines: 3, virtual_tasks: [1, 2], variants: {samples: [80], ensemble: 2},
-            chosen: [], twin_settings: [all_x1.3]}
+            chosen: [], twin_settings: [all_x1.3], repeats: {k: [2], settings: [rig_variation]}}

@@ -36,6 +36,12 @@ def test_default_and_smoke_configs_are_valid(config):
         (lambda c: c["ilc"].update(gamma="1.0e3"), "'ilc/gamma'"),
         (lambda c: c["simulation"].update(reference_hold="cubic"), "'simulation/reference_hold'"),
         (lambda c: c["model"].update(mass=1.0), "'model'"),
+        (lambda c: c["evidence"]["reading"]["repeats"].update(k=[1, 4]),
+         "'evidence/reading/repeats/k/0'"),
+        (lambda c: c["evidence"]["reading"]["repeats"].update(settings=["no_such"]),
+         "'evidence/reading/repeats/settings/0'"),
+        (lambda c: c["evidence"]["reading"]["repeats"].update(settings=["all_x1.3"]),
+         "'evidence/reading/repeats/settings/0'"),
     ],
 )
 def test_bad_config_names_the_key(config_copy, mutate, key):

@@ -149,6 +149,18 @@ def test_reading_the_machine(evidence):
     assert wrong.loc[wrong["setting"] == "delay1", "delay_ticks"].eq(1).all()
     own = wrong[wrong["method"] == wrong["identified"]]
     assert len(own) == 3 and own["minus_identified"].eq(0).all()
+    repeats = csv(reading, "repeats.csv")  # every start in every scope of every setting
+    rep = EV["reading"]["repeats"]
+    ks = [f"identified_k{k}" for k in rep["k"]]
+    assert list(dict.fromkeys(repeats["scope"])) == [
+        f"{name}: {part}" for name in rep["settings"] for part in ("machines", "fleets")]
+    for _, block in repeats.groupby("scope"):
+        assert list(block["method"]) == ["true_model", "identified", *ks, "twin", "oracle"]
+    fits = csv(reading, "repeats_fits.csv")  # one run weighs by the rounding, k by their spread
+    one, more = fits[fits["fit"] == "identified"], fits[fits["fit"].isin(ks)]
+    assert one["repeats"].eq(1).all() and one["spread_std"].eq(0).all()
+    assert more["repeats"].isin(rep["k"]).all() and (more["spread_std"] > 0).all()
+    assert (more["noise_std"] > one["noise_std"].iloc[0]).all()  # the machines vary
 
 
 def test_every_figure_of_the_evidence_is_drawn(evidence):

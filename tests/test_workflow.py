@@ -198,6 +198,10 @@ UNMODELLED = 8
 # the starts of the unmodelled table (smoke: identified and twin) on the study's machines at each
 # chosen level (smoke: all 8 candidates; no fleets)
 UNMODELLED_STARTS = 2
+# repeated burner runs (the smoke config's evidence/reading/repeats: k = 2 at rig_variation): the
+# setting's study of the config's machines (benchmark runs already a SETTINGS root) and its
+# generated fleet 101; five starts (true_model, identified, identified_k2, twin, oracle)
+REPEAT_ROOTS, REPEAT_STARTS = 2, 5
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
@@ -208,7 +212,7 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # fleet's, the virtual set's and the twin setting's (all_x1.3: HARD and its fleets)
     # + the twin at each level; the wrong-prior table's 80-sample networks at 3 priors
     "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4
-    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED + 3,
+    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED + 3 + 3 * REPEAT_ROOTS,
     # 6 priors, each fleet's two fidelities, the hard study's three
     # + 80 samples, and 80 under each of fleet_data's 2 priors (the wrong-prior table)
     "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4 + 2 * 4,
@@ -216,10 +220,11 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # + the 80-sample network under each of fleet_data's 2 priors
     "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4 + 2,
     "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
-    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED) + 6,
-    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 3,
+    "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED) + 6 + 12,
+    "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 3 + 3 * REPEAT_ROOTS,
+    "burner_repeat": 3 * REPEAT_ROOTS, "repeats_table": 1,
     # the fleet file of each setting's root: results/fleet.yaml for base
-    "benchmark_dataset": 1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED,
+    "benchmark_dataset": 1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED + 1,
     "fleet": SETTINGS + UNMODELLED, "unmodelled_levels": 1,
     "benchmark_difficulty": 1, "calibration": 1, "calibrated_summary": 1,
     "difficulty_summary": 1, "fig_difficulty": 1,
@@ -239,10 +244,13 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # validation set's 3 burner runs and benchmark runs of its 3 x 2 pairs
     # machines' fits at the twin setting all_x1.3 (evidence/reading/twin_settings: HARD and its
     # fleets); the twin's runs on every pair of each root (the virtual set's 6 validation pairs)
-    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS + UNMODELLED),
-    "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS + UNMODELLED,
+    # + the repeats' roots: identified and identified_k2 on each machine
+    "identify": 3 * (1 + FLEETS) + 3 + 3 * 2 + 3 * (HARD + HARD_FLEETS + UNMODELLED)
+    + 2 * 3 * REPEAT_ROOTS,
+    "predict_identified": 1 + FLEETS + 1 + 2 + HARD + HARD_FLEETS + UNMODELLED + 2 * REPEAT_ROOTS,
     # + the twin of the parameter network's reading on the virtual set's 6 validation pairs
-    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 6 + 6, "twin_table": 1,
+    "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED + REPEAT_ROOTS) + 6 + 6,
+    "twin_table": 1,
     "param_network_reading": 3, "predict_twin_reading": 1,
     "unmodelled_table": 1, "unmodelled_misfit": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
@@ -284,11 +292,13 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets;
     # the unmodelled table's starts on the 8 pairs of the study's machines at each level; the
     # wrong-prior table's 80-sample network and the physics head at 3 priors on the default 8.
+    # The repeats table: its 5 starts on the 8 validation pairs of each of its 2 roots.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
                                       + 13 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
                                       + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS)
-                                      + UNMODELLED_STARTS * 8 * UNMODELLED + 6 * 8)
+                                      + UNMODELLED_STARTS * 8 * UNMODELLED + 6 * 8
+                                      + REPEAT_STARTS * 8 * REPEAT_ROOTS)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers

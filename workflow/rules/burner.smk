@@ -25,6 +25,39 @@ rule burner_run:
         "../scripts/burner_run.py"
 
 
+rule burner_repeat:
+    """Repeat r of a real machine's burner run: trial [seed, system, 0, r] (r = 0 is the burner
+    run itself)."""
+    input:
+        control=ILC_SOLVERS["control"],
+    output:
+        "{root}/burner_repeats/sys{system}_r{repeat}.csv",
+    log:
+        "{root}/logs/burner_repeat/sys{system}_r{repeat}.log",
+    benchmark:
+        "{root}/benchmarks/burner_repeat/sys{system}_r{repeat}.tsv"
+    priority: STAGE_PRIORITY["training data"]
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library(
+            "learning.burner",
+            "learning.repeats",
+            "control.plant",
+            "study.pairs",
+            "control.model",
+            "control.tasks",
+        ),
+        pair=burner_pair,
+        reference_task=config["example_task"],
+    script:
+        "../scripts/burner_repeat.py"
+
+
 rule simulate:
     """One shard of the randomized simulated set: virtual machines, burner runs, OCP labels."""
     input:

@@ -15,7 +15,7 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 
 from hotstart.base.closure import module_closure, module_path  # noqa: E402
-from hotstart.learning.identify import fit_structures  # noqa: E402
+from hotstart.learning.identify import fit_structures, rounding_std  # noqa: E402
 from hotstart.learning.virtual import virtual_root_config  # noqa: E402
 from hotstart.learning.simulator import (  # noqa: E402
     burner_method,
@@ -28,6 +28,7 @@ from hotstart.study.config import ConfigError, build_systems, check_config  # no
 from hotstart.study.config import validate as validate_config  # noqa: E402
 from hotstart.study.difficulty import setting_config  # noqa: E402
 from hotstart.study.fleet import fleet_document, is_generated  # noqa: E402
+from hotstart.study.noise import with_fleet_noise  # noqa: E402
 from hotstart.study.pairs import (  # noqa: E402
     example_task_number,
     pair_config,
@@ -235,7 +236,8 @@ def setting_root_config(name, base, where):
 def root_config(root):
     """The config of a study root: the config itself for results/, else the fleet's or the
     difficulty setting's (the study's machines or a generated fleet at that setting), its
-    machines drawn or set and validated (schema, cross-key checks) like written ones."""
+    machines drawn or set and validated (schema, cross-key checks) like written ones; a
+    generated fleet whose machines vary meets its own trial noise (``study.noise``)."""
     if root == "results":
         return config
     if root == VIRTUAL_ROOT:
@@ -248,7 +250,8 @@ def root_config(root):
         if m[2] is None:
             return setting_root_config(m[1], RAW_CONFIG, where)
         if int(m[2]) in DIFFICULTY_FLEET_SEEDS:
-            return setting_root_config(m[1], fleet_config(m[2], RAW_CONFIG), where)
+            cfg = setting_root_config(m[1], fleet_config(m[2], RAW_CONFIG), where)
+            return with_fleet_noise(cfg, int(m[2]))
     m = re.fullmatch(r"results/evidence/fleets/fleet(\d+)", root)
     if m is None or int(m[1]) not in FLEET_SEEDS:
         raise ValueError(
@@ -256,7 +259,7 @@ def root_config(root):
             f"evidence/difficulty/settings: {list(DIFFICULTY)}; their fleets' seeds: "
             f"{DIFFICULTY_FLEET_SEEDS})"
         )
-    cfg = fleet_config(int(m[1]))
+    cfg = with_fleet_noise(fleet_config(int(m[1])), int(m[1]))
     validate_config(cfg, SCHEMA)
     return cfg
 
@@ -304,7 +307,7 @@ wildcard_constraints:
     substeps=r"\d+",
     shard=r"\d+",
     method=r"(hybrid_(p|theta)_)?(direct|burner(_[a-z0-9_]+(-[a-z0-9_]+)?)?|copy)|mean|oracle"
-    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified(-[a-z0-9_]+)?"
+    + r"|segment[0-9.]+|transfer|drive_model(-[a-z0-9_]+)?|true_model|identified(_k\d+)?(-[a-z0-9_]+)?"
     + r"|param_network(-[a-z0-9_]+)?|oracle_alpha|twin(_no_alpha|_param_network)?",
     study=r"results(/evidence/split\d+_k\d+|/evidence/fleets/fleet\d+"
     + r"|/evidence/difficulty/[a-z0-9][a-z0-9_.+-]*(/fleets/fleet\d+)?|/evidence/reading/virtual)?",
@@ -315,7 +318,8 @@ wildcard_constraints:
     + "|".join(re.escape(name) for name in config["evidence"]["priors"])
     + r"))?(_n\d+)?",
     weight=r"\d+",
-    fit=r"identified(-[a-z0-9_]+)?",
+    fit=r"identified(_k\d+)?(-[a-z0-9_]+)?",
+    repeat=r"[1-9]\d*",
     lam=r"[0-9.]+",
 
 
@@ -893,6 +897,7 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/consistent_fraction.md",
     "results/evidence/reading/gap.png",
     "results/evidence/reading/twin.md",
+    *(["results/evidence/reading/repeats.md"] if EVIDENCE["reading"].get("repeats") else []),
 ]
 
 

@@ -9,9 +9,10 @@ ruleorder: predict_informed > predict
 
 rule identify:
     """Fit the consistent simulator's parameters to one machine's burner run (``identified``;
-    ``identified-{prior}`` under a prior of the sweep)."""
+    ``identified-{prior}`` under a prior of the sweep; ``identified_k{k}`` to the average of k
+    burner runs, weighted by their spread)."""
     input:
-        burner="{root}/burner/sys{system}.csv",
+        burner=fit_burner_runs,
         control=ILC_SOLVERS["control"],
         rollouts=IDENTIFICATION_ROLLOUTS,
         sensitivities=IDENTIFICATION_SENSITIVITIES,
@@ -29,7 +30,7 @@ rule identify:
         mem_mb=500,
         runtime=10,
     params:
-        code=library("learning.identify", "control.ocp", "base.runtime"),
+        code=library("learning.identify", "learning.repeats", "control.ocp", "base.runtime"),
         config=identification_config,
     script:
         "../scripts/identify.py"
@@ -880,6 +881,50 @@ rule unmodelled_misfit:
         l1=config["model"]["l1"],
     script:
         "../scripts/unmodelled_misfit.py"
+
+
+rule repeats_table:
+    """What averaging k burner runs and weighting the fit by their spread gives the identified
+    start where the machines vary from trial to trial: trials to converge, the last J and nu."""
+    input:
+        unpack(repeat_inputs),
+        fits=repeat_fits,
+    output:
+        rows="results/evidence/reading/repeats_rows.csv",
+        csv=report(
+            "results/evidence/reading/repeats.csv",
+            caption="../report/repeats.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/repeats.md",
+        fits="results/evidence/reading/repeats_fits.csv",
+    log:
+        "results/logs/repeats_table.log",
+    benchmark:
+        "results/benchmarks/repeats_table.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library(
+            "study.outcome", "study.table1", "study.runfile", "study.repeats", "learning.identify"
+        ),
+        scopes=repeat_studies,
+        captions={scope: caption for scope, (caption, _) in REPEAT_SCOPES.items()},
+        level=EVIDENCE["level"],
+        fits=[[scope, root, fit, m] for scope, root, fit, m in REPEAT_FITS],
+        rounding_std=rounding_std(identification_settings()),
+    script:
+        "../scripts/repeats_table.py"
+
+
+rule evidence_repeats:
+    """Sub-target: repeated burner runs, averaged and the fit weighted by their spread."""
+    input:
+        "results/evidence/reading/repeats.md",
 
 
 rule evidence_unmodelled:

@@ -224,6 +224,82 @@ TWIN_SCOPES = {  # scope: (caption, study roots)
 TWIN_CAPTIONS = {scope: caption for scope, (caption, _) in TWIN_SCOPES.items()}
 
 
+# Repeated burner runs (evidence/reading/repeats): identified_k{k} averages a machine's k burner
+# runs and weights the fit by their spread; beside identified (one run, the rounding assumed),
+# the twin start, the oracle and true_model, at each setting with trial-to-trial variation.
+REPEATS = EVIDENCE["reading"].get("repeats") or {"k": [], "settings": []}
+REPEAT_METHODS = [
+    "true_model",
+    "identified",
+    *[f"identified_k{int(k)}" for k in REPEATS["k"]],
+    "twin",
+    "oracle",
+]
+REPEAT_SCOPES = {
+    scope: entry
+    for name in REPEATS["settings"]
+    for scope, entry in (
+        (
+            f"{name}: machines",
+            (f"The study's machines at {name}: the default split", [level_root(name)]),
+        ),
+        (
+            f"{name}: fleets",
+            (
+                f"The {len(setting_fleet_seeds(name))} generated fleets at {name}, pooled, "
+                "each with its own trial noise",
+                [level_fleet_root(name, s) for s in setting_fleet_seeds(name)],
+            ),
+        ),
+    )
+}
+
+
+def fit_repeats(fit):
+    """The burner runs a fit averages: k for identified_k{k}, else 1."""
+    m = re.match(r"identified_k(\d+)", fit)
+    return int(m[1]) if m else 1
+
+
+def fit_burner_runs(wildcards):
+    """A fit's burner runs: the machine's burner run, then its repeats 1..k-1."""
+    root, s = wildcards.root, wildcards.system
+    return [
+        f"{root}/burner/sys{s}.csv",
+        *[f"{root}/burner_repeats/sys{s}_r{r}.csv" for r in range(1, fit_repeats(wildcards.fit))],
+    ]
+
+
+def repeat_methods(scope):
+    """The starts of the repeats table (every scope has them all)."""
+    return REPEAT_METHODS
+
+
+def repeat_inputs(wildcards):
+    """Per scope and study root of the repeats table: the benchmark's and each start's runs."""
+    return outcome_inputs(REPEAT_SCOPES, repeat_methods)
+
+
+def repeat_studies(wildcards):
+    """Per scope of the repeats table: its starts and study roots' validation pairs."""
+    return outcome_studies(REPEAT_SCOPES, repeat_methods)
+
+
+# The fits of the repeats table's identified starts: (scope, root, fit, machine config entry).
+REPEAT_FITS = [
+    (scope, root, fit, m)
+    for scope, (_, roots) in REPEAT_SCOPES.items()
+    for root in roots
+    for fit in ["identified", *[f"identified_k{int(k)}" for k in REPEATS["k"]]]
+    for m in sorted(root_config(root)["systems"], key=lambda m: int(m["id"]))
+]
+
+
+def repeat_fits(wildcards):
+    """The fit documents of REPEAT_FITS, in its order."""
+    return [f"{root}/{fit}/sys{m['id']}.json" for _, root, fit, m in REPEAT_FITS]
+
+
 def twin_methods(scope):
     """The starts of the twin table in a scope."""
     return [m for m in TWIN_METHODS if scope != "virtual" or m != "oracle"]

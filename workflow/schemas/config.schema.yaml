@@ -616,6 +616,22 @@ properties:
             items: {type: string}
             uniqueItems: true
             description: "difficulty settings (the calibrated one or levels) at which the twin table also runs"
+          repeats:
+            type: object
+            additionalProperties: false
+            required: [k, settings]
+            description: "repeated burner runs, averaged and the fit weighted by their spread (evidence_repeats)"
+            properties:
+              k:
+                type: array
+                items: {type: integer, minimum: 2}
+                uniqueItems: true
+                description: "burner runs per machine of each identified_k{k} start"
+              settings:
+                type: array
+                items: {type: string}
+                uniqueItems: true
+                description: "difficulty settings with trial-to-trial variation it runs at"
           fleet_data:
             type: object
             additionalProperties: false

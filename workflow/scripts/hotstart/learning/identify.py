@@ -91,13 +91,16 @@ def fit_prior(config: dict) -> Prior:
 def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray, np.ndarray],
                    rollouts: dict[str, str] | None = None,
                    sensitivities: dict[str, str] | None = None,
-                   progress: Callable[[int, float], None] | None = None) -> Identified:
+                   progress: Callable[[int, float], None] | None = None,
+                   noise_std: float | None = None) -> Identified:
     """The consistent simulator's parameters of the machine whose burner run is ``measured``.
 
     ``config``: the study config, its ``simulator`` the consistent simulator's (its priors are
     the fit's); ``default``: the burner run's (p, theta_ref); ``rollouts`` and
     ``sensitivities``: compiled rollouts and sensitivity functions (of ``CANDIDATES``) by
-    structure key (``fit_structures``); ``progress``: as ``identify``'s.
+    structure key (``fit_structures``); ``progress``: as ``identify``'s; ``noise_std``: the
+    standard deviation of ``measured``'s error [m], the encoder's rounding
+    (``rounding_std``) when None.
     """
     rollouts = rollouts or {}
     sensitivities = sensitivities or {}
@@ -122,10 +125,17 @@ def fit_burner_run(config: dict, measured: np.ndarray, default: tuple[np.ndarray
         return x_slider_sensitivity(plant, tau_ff, theta_ref, CANDIDATES, library)[1][:, columns]
 
     lo, hi = (int(d) for d in settings["delay_ticks"])
+    sigma = rounding_std(config) if noise_std is None else float(noise_std)
     return identify(measured, identification_template(sim, nominal), prior,
-                    list(range(lo, hi + 1)), simulate, sensitivity,
-                    measurement_std(int(sim["plant_extras"]["cpr"]), nominal.l1),
+                    list(range(lo, hi + 1)), simulate, sensitivity, sigma,
                     int(settings["max_evaluations"]), progress)
+
+
+def rounding_std(config: dict) -> float:
+    """The standard deviation of the encoder's rounding in a burner run's x_slider [m]: one
+    count of the consistent simulator's encoder through the nominal crank (``measurement_std``)."""
+    return measurement_std(int(config["simulator"]["plant_extras"]["cpr"]),
+                           ModelParams.from_dict(config["model"]).l1)
 
 
 def truth(machine: PlantParams, names: tuple[str, ...]) -> dict[str, float]:

@@ -196,6 +196,17 @@ def check_evidence(config: dict) -> None:
             raise ConfigError(f"config key 'evidence/reading/twin_settings/{i}': {name!r} is "
                               "neither evidence/calibration/chosen nor one of "
                               "evidence/difficulty/levels")
+    repeats = ev["reading"].get("repeats") or {"settings": []}
+    for i, name in enumerate(repeats["settings"]):
+        where = f"config key 'evidence/reading/repeats/settings/{i}'"
+        if name not in ev["difficulty"]["settings"]:
+            raise ConfigError(f"{where}: {name!r} is not a setting of "
+                              "evidence/difficulty/settings")
+        variation = ev["difficulty"]["settings"][name].get("variation", {})
+        if not any(float(v) > 0 for v in variation.values()):
+            raise ConfigError(f"{where}: {name!r} has no trial-to-trial variation "
+                              f"(evidence/difficulty/settings/{name}/variation): its burner runs "
+                              "would repeat exactly")
     fleet_data = ev["reading"]["fleet_data"]
     for i, name in enumerate(fleet_data["priors"]):
         if name not in ev["priors"]:
