@@ -41,4 +41,7 @@ evidence:
                         cogging_0.1, delay_frac0.25, delay_frac0.75],
                methods: [identified, twin], fleet_seeds: []}
   reading: {virtual_machines: 3, virtual_tasks: [1, 2], variants: {samples: [80], ensemble: 2},
-            chosen: [], twin_settings: [all_x1.3], repeats: {k: [2], settings: [rig_variation]}}
+            chosen: [], twin_settings: [all_x1.3], repeats: {k: [2], settings: [rig_variation]},
+            conditions: {settings: [all_x1.3, stribeck_2],
+                         methods: [burner_consistent, burner_sim_only, identified, twin, true_model],
+                         references: [identified, true_model]}}

@@ -29,6 +29,8 @@ import pytest
 
 from conftest import ROOT, copy_workflow
 
+pytestmark = pytest.mark.cluster  # a SLURM started on this machine (as root)
+
 SCRIPT = ROOT / "tests" / "cluster" / "slurm.sh"
 PROFILE = ["--workflow-profile", "workflow/profiles/slurm"]
 BATCHED = ["--workflow-profile", "workflow/profiles/slurm-batched"]

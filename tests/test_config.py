@@ -42,6 +42,16 @@ def test_default_and_smoke_configs_are_valid(config):
          "'evidence/reading/repeats/settings/0'"),
         (lambda c: c["evidence"]["reading"]["repeats"].update(settings=["all_x1.3"]),
          "'evidence/reading/repeats/settings/0'"),
+        (lambda c: c["evidence"]["reading"]["conditions"].update(settings=["lag_x2"]),
+         "'evidence/reading/conditions/settings/0'"),
+        (lambda c: c["evidence"]["reading"]["conditions"]["methods"].append(
+            "burner_consistent_n5000"), "'evidence/reading/conditions/methods/13'"),
+        (lambda c: c["evidence"]["reading"]["conditions"]["methods"].append(
+            "burner_consistent_w10"), "'evidence/reading/conditions/methods/13'"),
+        (lambda c: c["evidence"]["reading"]["conditions"]["methods"].append("forest"),
+         "'evidence/reading/conditions/methods/13'"),
+        (lambda c: c["evidence"]["reading"]["conditions"].update(references=["copy"]),
+         "'evidence/reading/conditions/references/0'"),
     ],
 )
 def test_bad_config_names_the_key(config_copy, mutate, key):

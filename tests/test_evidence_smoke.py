@@ -11,6 +11,8 @@ import pytest
 
 from conftest import copy_workflow, load_config, snakemake
 
+pytestmark = pytest.mark.slow  # the study and its whole evidence, end to end
+
 SMOKE = load_config("smoke.yaml")
 EV = SMOKE["evidence"]
 METRICS = {"iterations_saved", "initial_motion"}
@@ -161,9 +163,20 @@ def test_reading_the_machine(evidence):
     assert one["repeats"].eq(1).all() and one["spread_std"].eq(0).all()
     assert more["repeats"].isin(rep["k"]).all() and (more["spread_std"] > 0).all()
     assert (more["noise_std"] > one["noise_std"].iloc[0]).all()  # the machines vary
+    cond = csv(reading, "conditions.csv")  # each start under each condition
+    spec = EV["reading"]["conditions"]
+    assert list(dict.fromkeys(cond["condition"])) == ["today", *spec["settings"]]
+    for _, block in cond.groupby("condition"):
+        assert list(block["method"]) == spec["methods"]
+    fleets = cond.set_index("condition")["fleets"]
+    assert fleets["today"].eq(len(EV["fleets"]["seeds"])).all()
+    assert fleets["all_x1.3"].eq(len(EV["calibration"]["fleet_seeds"])).all()
+    assert fleets["stribeck_2"].eq(0).all()  # the smoke config's levels have no fleets
+    for ref in spec["references"]:
+        assert cond.loc[cond["method"] == ref, f"minus_{ref}_machines"].eq(0).all()
 
 
 def test_every_figure_of_the_evidence_is_drawn(evidence):
     for name in ("table1_intervals", "precision_curve", "training_fraction", "prior_shift",
-                 "fleets_intervals", "difficulty_savings", "reading/gap"):
+                 "fleets_intervals", "difficulty_savings", "reading/gap", "reading/conditions"):
         assert (evidence / f"{name}.png").stat().st_size > 10_000, name

@@ -240,9 +240,9 @@ def test_dry_run_plans_a_fit_per_machine_and_virtual_machine(tmp_path):
     # the study's 3 under each of the fleet-data's 2 priors; the twin table's setting all_x1.3:
     # the study's 3 machines there and its 2 calibrated fleets' 3 each; the repeats table's
     # setting rig_variation: identified and identified_k2 on the study's 3 machines and fleet
-    # 101's 3
-    assert counts["identify"] == 3 * 3 + 3 + 2 * 3 + 3 * 3 + 2 * 3 * 2
-    assert counts["predict_identified"] == 3 + 1 + 2 + 3 + 2 * 2 and counts["gap_table"] == 2
+    # 101's 3; the conditions table's level stribeck_2: the study's 3 machines there
+    assert counts["identify"] == 3 * 3 + 3 + 2 * 3 + 3 * 3 + 2 * 3 * 2 + 3
+    assert counts["predict_identified"] == 3 + 1 + 2 + 3 + 2 * 2 + 1 and counts["gap_table"] == 2
     assert "results/evidence/fleets/fleet101/identified/sys1.json" in plan
     # the virtual machines: benchmark and 8 starts on their 3 x 2 validation pairs (the twin
     # starts among them), from the default split's networks

@@ -8,6 +8,7 @@ from pathlib import Path
 import jsonschema
 import numpy as np
 import pandas as pd
+import pytest
 
 from conftest import ROOT, copy_workflow, load_config, snakemake
 
@@ -202,6 +203,10 @@ UNMODELLED_STARTS = 2
 # setting's study of the config's machines (benchmark runs already a SETTINGS root) and its
 # generated fleet 101; five starts (true_model, identified, identified_k2, twin, oracle)
 REPEAT_ROOTS, REPEAT_STARTS = 2, 5
+# the conditions table (smoke: today, all_x1.3 and the level stribeck_2 without fleets): its
+# starts burner_consistent, burner_sim_only and true_model are new at stribeck_2 (identified and
+# twin run there for the unmodelled table; every start runs at the other roots already)
+CONDITION_LEVEL_STARTS = 3
 EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, lam 0 and 0.5
     "study_table": 6 + FLEETS + HARD + HARD_FLEETS,
     "train_forest": 6 + FLEETS + HARD + HARD_FLEETS,
@@ -212,14 +217,17 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     # fleet's, the virtual set's and the twin setting's (all_x1.3: HARD and its fleets)
     # + the twin at each level; the wrong-prior table's 80-sample networks at 3 priors
     "predict": 38 + 9 * FLEETS + 10 * HARD + 9 * HARD_FLEETS + 5 + 2 * (2 + FLEETS) + 3 * 2 + 4
-    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED + 3 + 3 * REPEAT_ROOTS,
+    + 3 * (1 + FLEETS + 1 + HARD + HARD_FLEETS) + UNMODELLED + 3 + 3 * REPEAT_ROOTS
+    + CONDITION_LEVEL_STARTS,
     # 6 priors, each fleet's two fidelities, the hard study's three
     # + 80 samples, and 80 under each of fleet_data's 2 priors (the wrong-prior table)
     "simulate": 6 + 6 * 2 + 2 * 2 * (FLEETS + HARD_FLEETS) + 3 * 2 * HARD + 4 + 2 * 4,
     # + the consistent network of each fraction study (2 splits x fractions 1 and 3)
     # + the 80-sample network under each of fleet_data's 2 priors
-    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4 + 2,
-    "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2,  # + 2 priors of fleet_data
+    # + the conditions table's consistent network at stribeck_2
+    "train_network": 10 + 6 + 2 * (FLEETS + HARD_FLEETS) + 3 * HARD + 1 + 4 + 2 + 1,
+    # + 2 priors of fleet_data, the conditions table's at stribeck_2
+    "train_network_sim_only": 1 + FLEETS + HARD + HARD_FLEETS + 2 + 1,
     "benchmark_ilc": 12 * (1 + FLEETS + SETTINGS - NEUTRAL + HARD_FLEETS + UNMODELLED) + 6 + 12,
     "burner_run": 3 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED) + 3 + 3 * REPEAT_ROOTS,
     "burner_repeat": 3 * REPEAT_ROOTS, "repeats_table": 1,
@@ -252,7 +260,7 @@ EVIDENCE_JOBS = {  # the smoke config: 2 split seeds, fractions 1, 2, 3 tasks, l
     "twin_ilc": 12 * (1 + FLEETS + HARD + HARD_FLEETS + UNMODELLED + REPEAT_ROOTS) + 6 + 6,
     "twin_table": 1,
     "param_network_reading": 3, "predict_twin_reading": 1,
-    "unmodelled_table": 1, "unmodelled_misfit": 1,
+    "unmodelled_table": 1, "unmodelled_misfit": 1, "conditions_table": 1, "fig_conditions": 1,
     "identification_summary": 1, "reading_study_table": 2 + FLEETS, "gap_table": 2,
     "virtual_validation": 1, "variant_choice": 1,
     # the network variants of the virtual validation (smoke: 80 samples, an ensemble of 2)
@@ -292,18 +300,21 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
     # identified on the twin setting's 8 pairs of the study's machines and of each of its fleets;
     # the unmodelled table's starts on the 8 pairs of the study's machines at each level; the
     # wrong-prior table's 80-sample network and the physics head at 3 priors on the default 8.
-    # The repeats table: its 5 starts on the 8 validation pairs of each of its 2 roots.
+    # The repeats table: its 5 starts on the 8 validation pairs of each of its 2 roots. The
+    # conditions table: 3 starts new on the 8 pairs of the study's machines at stribeck_2.
     assert counts["hotstart_ilc"] == (96 + 64 + 16 + 40 + 48 + 96 + 72 * FLEETS
                                       + 8 * (10 * HARD + 9 * HARD_FLEETS) + 10 + 8 * FLEETS
                                       + 13 * 6 + 2 * 8 * (2 + FLEETS) + 2 * 4 * 8 + 32 + 2
                                       + 3 * (10 + 8 * FLEETS) + 4 * 8 * (HARD + HARD_FLEETS)
                                       + UNMODELLED_STARTS * 8 * UNMODELLED + 6 * 8
-                                      + REPEAT_STARTS * 8 * REPEAT_ROOTS)
+                                      + REPEAT_STARTS * 8 * REPEAT_ROOTS
+                                      + CONDITION_LEVEL_STARTS * 8)
     plan = out.stdout
     assert "results/evidence/fleets/fleet101/benchmark/sys1/task01.json" in plan
     assert "results/evidence/fleets/fleet102/solvers" not in plan  # the fleets share the solvers
 
 
+@pytest.mark.browser
 def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
     """The HTML report opens on the study's description with Table I's values and every
     result's caption on the page, and shows Table I itself, not only a file to download."""

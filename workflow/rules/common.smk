@@ -898,6 +898,11 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/gap.png",
     "results/evidence/reading/twin.md",
     *(["results/evidence/reading/repeats.md"] if EVIDENCE["reading"].get("repeats") else []),
+    *(
+        ["results/evidence/reading/conditions.md", "results/evidence/reading/conditions.png"]
+        if (EVIDENCE["reading"].get("conditions") or {}).get("methods")
+        else []
+    ),
 ]
 
 

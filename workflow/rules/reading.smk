@@ -921,6 +921,76 @@ rule repeats_table:
         "../scripts/repeats_table.py"
 
 
+rule conditions_table:
+    """The finding in one table: each start's iterations saved under each condition, on the
+    study's machines and over fleets, with its paired differences to the references."""
+    input:
+        unpack(condition_inputs),
+    output:
+        rows="results/evidence/reading/conditions_rows.csv",
+        csv=report(
+            "results/evidence/reading/conditions.csv",
+            caption="../report/conditions.rst",
+            category="Evidence",
+        ),
+        md="results/evidence/reading/conditions.md",
+    log:
+        "results/logs/conditions_table.log",
+    benchmark:
+        "results/benchmarks/conditions_table.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=library("study.conditions", "study.outcome", "study.table1", "study.runfile"),
+        scopes=condition_studies,
+        conditions=CONDITION_NAMES,
+        references=list(CONDITIONS["references"]),
+        labels=CONDITION_LABELS,
+        level=EVIDENCE["level"],
+    script:
+        "../scripts/conditions_table.py"
+
+
+rule fig_conditions:
+    """The finding in one figure: each start's saving under each condition."""
+    input:
+        csv="results/evidence/reading/conditions.csv",
+    output:
+        png=report(
+            "results/evidence/reading/conditions.png",
+            caption="../report/conditions_figure.rst",
+            category="Evidence",
+        ),
+        pdf="results/evidence/reading/conditions.pdf",
+    log:
+        "results/logs/fig_conditions.log",
+    benchmark:
+        "results/benchmarks/fig_conditions.tsv"
+    conda:
+        STUDY_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=library("study.conditions", "study.figures"),
+        conditions=CONDITION_NAMES,
+        labels=CONDITION_LABELS,
+    script:
+        "../scripts/fig_conditions.py"
+
+
+rule evidence_conditions:
+    """Sub-target: the finding in one table and its figure."""
+    input:
+        "results/evidence/reading/conditions.md",
+        "results/evidence/reading/conditions.png",
+
+
 rule evidence_repeats:
     """Sub-target: repeated burner runs, averaged and the fit weighted by their spread."""
     input:

@@ -393,6 +393,71 @@ def unmodelled_studies(wildcards):
     return outcome_studies(UNMODELLED_SCOPES, unmodelled_methods)
 
 
+# The finding in one table (evidence/reading/conditions): each start under today's machines and
+# under each difficulty setting of `settings`, on the study's machines and over the condition's
+# generated fleets.
+CONDITIONS = EVIDENCE["reading"].get("conditions") or {
+    "settings": [],
+    "methods": [],
+    "references": [],
+}
+CONDITION_METHODS = list(CONDITIONS["methods"])
+CONDITION_NAMES = ["today", *CONDITIONS["settings"]]
+CONDITION_LABELS = {"today": "today's machines"}
+
+
+def condition_fleet_seeds(name):
+    """The generated fleets of a condition: evidence/fleets' today, evidence/unmodelled's at a
+    level of the machines the simulator cannot be, else the setting's tables' fleets."""
+    if name == "today":
+        return FLEET_SEEDS
+    if name in (UNMODELLED_LEVELS["chosen"] or []):
+        return UNMODELLED_LEVELS["fleet_seeds"]
+    return setting_fleet_seeds(name)
+
+
+def condition_roots(name):
+    """A condition's study roots: its study's machines' and its fleets'."""
+    if name == "today":
+        return "results", [fleet_root(s) for s in FLEET_SEEDS]
+    return level_root(name), [level_fleet_root(name, s) for s in condition_fleet_seeds(name)]
+
+
+CONDITION_SCOPES = {  # scope: (caption, study roots); a condition without fleets has none
+    scope: entry
+    for name in CONDITION_NAMES
+    for scope, entry in (
+        (f"{name}: machines", (f"The study's machines, {name}", [condition_roots(name)[0]])),
+        (f"{name}: fleets", (f"The generated fleets, {name}", condition_roots(name)[1])),
+    )
+    if entry[1]
+}
+
+
+def condition_methods(scope):
+    """The starts of the conditions table (every scope has them all)."""
+    return CONDITION_METHODS
+
+
+def condition_inputs(wildcards):
+    """Per scope and study root of the conditions table: the benchmark's and each start's
+    runs; the checks that refuse a chosen variant, calibrated setting or level that is not the
+    written rule's pick."""
+    checks = {}
+    if set(CONDITION_METHODS) & set(VARIANT_CANDIDATES) and VARIANT_CHOICE:
+        checks["choice"] = VARIANT_CHOICE
+    if CALIBRATED in CONDITIONS["settings"]:
+        checks["calibration"] = "results/evidence/calibration.csv"
+    if set(CONDITIONS["settings"]) & set(UNMODELLED_LEVELS["chosen"] or []):
+        checks["levels"] = "results/evidence/unmodelled_levels.csv"
+    return {**checks, **outcome_inputs(CONDITION_SCOPES, condition_methods)}
+
+
+def condition_studies(wildcards):
+    """Per scope of the conditions table: its starts and study roots' validation pairs."""
+    return outcome_studies(CONDITION_SCOPES, condition_methods)
+
+
 def member_network(wildcards):
     """The network settings of ensemble member k: the study root's, its seed + k."""
     net = root_network(wildcards)

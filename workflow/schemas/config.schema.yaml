@@ -616,6 +616,29 @@ properties:
             items: {type: string}
             uniqueItems: true
             description: "difficulty settings (the calibrated one or levels) at which the twin table also runs"
+          conditions:
+            type: object
+            additionalProperties: false
+            required: [settings, methods, references]
+            description: "the finding in one table: each start under each condition (evidence_conditions)"
+            properties:
+              settings:
+                type: array
+                items: {type: string}
+                uniqueItems: true
+                description: "difficulty settings beside today's machines (the calibrated one, levels, chosen unmodelled levels)"
+              methods:
+                type: array
+                items:
+                  type: string
+                  pattern: "^(direct|burner|burner_consistent(_sim_only|_finetuned|_w[0-9]+|_n[0-9]+)?|burner_sim_only|param_network|identified|twin|twin_no_alpha|true_model|oracle|oracle_alpha|drive_model)$"
+                uniqueItems: true
+                description: "the starts of the table"
+              references:
+                type: array
+                items: {type: string}
+                uniqueItems: true
+                description: "starts of methods that every start is paired with"
           repeats:
             type: object
             additionalProperties: false

@@ -207,6 +207,7 @@ def check_evidence(config: dict) -> None:
             raise ConfigError(f"{where}: {name!r} has no trial-to-trial variation "
                               f"(evidence/difficulty/settings/{name}/variation): its burner runs "
                               "would repeat exactly")
+    check_conditions(ev, calibration["chosen"], float(config["network"]["real_weight"]))
     fleet_data = ev["reading"]["fleet_data"]
     for i, name in enumerate(fleet_data["priors"]):
         if name not in ev["priors"]:
@@ -215,6 +216,36 @@ def check_evidence(config: dict) -> None:
     if int(ev["fraction_splits"]) > len(ev["split_seeds"]):
         raise ConfigError(f"config key 'evidence/fraction_splits': {ev['fraction_splits']} "
                           f"exceeds the {len(ev['split_seeds'])} split seeds")
+
+
+def check_conditions(ev: dict, calibrated: str | None, real_weight: float) -> None:
+    """The conditions table: settings that have study roots, starts whose networks the
+    evidence defines, references among its starts."""
+    conditions = ev["reading"].get("conditions")
+    if not conditions:
+        return
+    roots = {calibrated, *(ev["difficulty"].get("levels") or []),
+             *(ev["unmodelled"]["chosen"] or [])}
+    for i, name in enumerate(conditions["settings"]):
+        if name not in roots:
+            raise ConfigError(f"config key 'evidence/reading/conditions/settings/{i}': {name!r} "
+                              "is neither evidence/calibration/chosen nor one of "
+                              "evidence/difficulty/levels or evidence/unmodelled/chosen")
+    samples = {int(n) for n in ev["reading"]["variants"]["samples"]}
+    weights = {float(w) for w in ev["reading"]["fleet_data"]["real_weights"]} - {0.0, real_weight}
+    for i, method in enumerate(conditions["methods"]):
+        where = f"config key 'evidence/reading/conditions/methods/{i}'"
+        if method.startswith("burner_consistent_n") and int(method[19:]) not in samples:
+            raise ConfigError(f"{where}: {method!r} is not a size of "
+                              f"evidence/reading/variants/samples ({sorted(samples)})")
+        if method.startswith("burner_consistent_w") and float(method[19:]) not in weights:
+            raise ConfigError(f"{where}: {method!r} is not a weight of "
+                              "evidence/reading/fleet_data/real_weights other than 0 and "
+                              f"network/real_weight ({sorted(int(w) for w in weights)})")
+    for i, ref in enumerate(conditions["references"]):
+        if ref not in conditions["methods"]:
+            raise ConfigError(f"config key 'evidence/reading/conditions/references/{i}': {ref!r} "
+                              "is not among evidence/reading/conditions/methods")
 
 
 def check_integration_steps(config: dict) -> None:
