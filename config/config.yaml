@@ -468,14 +468,17 @@ evidence:
     # of `references`. The starts: the paper's two approaches, today's consistent network, the
     # network of the simulated set alone, the fleet's data weighted 100 times and fine-tuned on,
     # the larger networks, the parameter network, identified, the twin, true_model, the oracle.
-    # Written before any of its results.
+    # Written before any of its results; the third reference (a pairing, no setting) after its
+    # first table.
     conditions:
       settings: [all_x1.3, all_x1.3_rig0.25, stribeck_1, stribeck_2, shaft_400hz, shaft_200hz,
                  cogging_0.05, cogging_0.1, delay_frac0.5, delay_frac0.75]
       methods: [direct, burner, burner_consistent, burner_sim_only, burner_consistent_w100,
                 burner_consistent_finetuned, burner_consistent_n3000, burner_consistent_n10000,
                 param_network, identified, twin, true_model, oracle]
-      references: [identified, true_model]
+      # identified, true_model, and the network of the simulated set alone, against which the
+      # fleet's data (the real pairs weighted, fine-tuned on) is paired
+      references: [identified, true_model, burner_sim_only]
     # The fleet's data, given a fair chance (evidence_fleet_data): the consistent network at each
     # weight of the real pairs in `real_weights` (relative to a simulated sample; 0 is the network
     # of the simulated set alone, burner_sim_only; network/real_weight is today's network), and

@@ -135,14 +135,15 @@ def conditions_markdown(summary: pd.DataFrame, conditions: list[str], references
 
 # How a start reads the machine, for the figure's markers and colours.
 _STYLE = {"true_model": ("0.2", "s"), "oracle": ("0.55", "s")}
+_LEARNED = ["C0", "C1", "C3", "C4", "C5", "C6", "C9", "C8", "#393b79", "#e7969c"]
 
 
 def _style(method: str, k: int) -> tuple[str, str]:
     if method in _STYLE:
         return _STYLE[method]
-    if method.startswith(("identified", "twin")):
-        return ("C8" if method.startswith("twin") else "C2", "D")
-    return (f"C{k % 10}", "o")
+    if method.startswith(("identified", "twin")):  # read by the fit: greens, diamonds
+        return ("#006d2c" if method.startswith("twin") else "C2", "D")
+    return (_LEARNED[k % len(_LEARNED)], "o")
 
 
 def conditions_figure(summary: pd.DataFrame, conditions: list[str],
