@@ -183,10 +183,13 @@ TWIN_SETTINGS = list(EVIDENCE["reading"].get("twin_settings") or [])
 
 def setting_fleet_seeds(name):
     """The generated fleets of a difficulty setting's tables: the calibration's at the
-    calibrated setting, else those along the difficulty."""
-    return (
-        CALIBRATION["fleet_seeds"] if name == CALIBRATED else EVIDENCE["difficulty"]["fleet_seeds"]
-    )
+    calibrated setting, evidence/unmodelled's at a chosen level of the machines the simulator
+    cannot be, else those along the difficulty."""
+    if name == CALIBRATED:
+        return CALIBRATION["fleet_seeds"]
+    if name in (UNMODELLED_LEVELS["chosen"] or []):
+        return UNMODELLED_LEVELS["fleet_seeds"]
+    return EVIDENCE["difficulty"]["fleet_seeds"]
 
 
 TWIN_SCOPES = {  # scope: (caption, study roots)
@@ -406,21 +409,12 @@ CONDITION_NAMES = ["today", *CONDITIONS["settings"]]
 CONDITION_LABELS = {"today": "today's machines"}
 
 
-def condition_fleet_seeds(name):
-    """The generated fleets of a condition: evidence/fleets' today, evidence/unmodelled's at a
-    level of the machines the simulator cannot be, else the setting's tables' fleets."""
-    if name == "today":
-        return FLEET_SEEDS
-    if name in (UNMODELLED_LEVELS["chosen"] or []):
-        return UNMODELLED_LEVELS["fleet_seeds"]
-    return setting_fleet_seeds(name)
-
-
 def condition_roots(name):
-    """A condition's study roots: its study's machines' and its fleets'."""
+    """A condition's study roots: its study's machines' and its fleets' (evidence/fleets'
+    today, the setting's tables' fleets at a difficulty setting)."""
     if name == "today":
         return "results", [fleet_root(s) for s in FLEET_SEEDS]
-    return level_root(name), [level_fleet_root(name, s) for s in condition_fleet_seeds(name)]
+    return level_root(name), [level_fleet_root(name, s) for s in setting_fleet_seeds(name)]
 
 
 CONDITION_SCOPES = {  # scope: (caption, study roots); a condition without fleets has none

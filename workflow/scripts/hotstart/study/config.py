@@ -235,10 +235,12 @@ def check_conditions(ev: dict, calibrated: str | None, real_weight: float) -> No
     weights = {float(w) for w in ev["reading"]["fleet_data"]["real_weights"]} - {0.0, real_weight}
     for i, method in enumerate(conditions["methods"]):
         where = f"config key 'evidence/reading/conditions/methods/{i}'"
-        if method.startswith("burner_consistent_n") and int(method[19:]) not in samples:
+        size = method.removeprefix("burner_consistent_n")
+        if size != method and int(size) not in samples:
             raise ConfigError(f"{where}: {method!r} is not a size of "
                               f"evidence/reading/variants/samples ({sorted(samples)})")
-        if method.startswith("burner_consistent_w") and float(method[19:]) not in weights:
+        weight = method.removeprefix("burner_consistent_w")
+        if weight != method and float(weight) not in weights:
             raise ConfigError(f"{where}: {method!r} is not a weight of "
                               "evidence/reading/fleet_data/real_weights other than 0 and "
                               f"network/real_weight ({sorted(int(w) for w in weights)})")
