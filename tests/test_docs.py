@@ -8,7 +8,8 @@ import pytest
 from conftest import ROOT
 from docs_check import Workflow, check_page
 
-PAGES = sorted([ROOT / "README.md", *(ROOT / "docs").glob("*.md")])
+PAGES = sorted([ROOT / "README.md", *(ROOT / "docs").rglob("*.md")])
+EVIDENCE = ROOT / "docs" / "evidence"
 FIXTURE = ROOT / "tests" / "fixtures" / "bad_page.md"
 
 
@@ -17,7 +18,7 @@ def workflow():
     return Workflow.load(ROOT)
 
 
-@pytest.mark.parametrize("page", PAGES, ids=[p.name for p in PAGES])
+@pytest.mark.parametrize("page", PAGES, ids=[str(p.relative_to(ROOT)) for p in PAGES])
 def test_page_names_only_what_exists(workflow, page):
     assert check_page(workflow, page) == []
 
@@ -36,18 +37,29 @@ def test_the_check_fails_on_a_bad_page(workflow):
         "bad_page.md: --forcerun names no rule: tabel1",
         "bad_page.md: no config key simulator/fidelty",
         "bad_page.md: no rule writes results/benchmark/sys{system}/run{task}.json",
-        "bad_page.md: write config key `network.real_weight` with slashes: "
-        "`network/real_weight`",
+        "bad_page.md: write config key `network.real_weight` with slashes: `network/real_weight`",
     ]
     assert sorted(errors) == sorted(expected), errors
 
 
 def test_pages_open_with_their_purpose_and_commands():
-    for page in sorted((ROOT / "docs").glob("*.md")):
+    for page in sorted((ROOT / "docs").rglob("*.md")):
         text = page.read_text()
         head = text.split("\n## ", 1)[0]
         assert re.match(r"# .+\n\nWhat this page holds: ", text), page.name
         assert "```bash" in head, f"{page.name}: no commands before its first section"
+
+
+def test_the_evidence_is_an_index_of_short_pages():
+    pages = sorted(EVIDENCE.glob("*.md"))
+    assert pages, "no pages in docs/evidence/"
+    for page in pages:
+        lines = len(page.read_text().splitlines())
+        assert lines < 350, f"{page.name}: {lines} lines"
+    index = (ROOT / "docs" / "evidence.md").read_text()
+    assert len(index.splitlines()) < 150
+    linked = set(re.findall(r"\]\(evidence/([\w.-]+\.md)(?:#[^)]*)?\)", index))
+    assert linked == {p.name for p in pages}, sorted(linked ^ {p.name for p in pages})
 
 
 def test_readme_is_short():
