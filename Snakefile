@@ -7,12 +7,18 @@ min_version("9.0")
 
 
 configfile: "config/config.yaml"
+configfile: "config/evidence.yaml"
 
 
 report: "workflow/report/workflow.rst"
 
 
-include: "workflow/rules/common.smk"
+include: "workflow/rules/validation.smk"
+include: "workflow/rules/roots.smk"
+include: "workflow/rules/code.smk"
+include: "workflow/rules/inputs.smk"
+include: "workflow/rules/studies.smk"
+include: "workflow/rules/outputs.smk"
 include: "workflow/rules/scheduling.smk"
 include: "workflow/rules/solvers.smk"
 include: "workflow/rules/benchmark.smk"

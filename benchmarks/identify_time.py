@@ -42,6 +42,8 @@ from hotstart.learning.identify import fit_burner_run
 from hotstart.learning.simulator import priors
 results, samples = Path(sys.argv[2]), int(sys.argv[3])
 config = yaml.safe_load(open(Path(sys.argv[1]) / "config" / "config.yaml"))
+if (Path(sys.argv[1]) / "config" / "evidence.yaml").exists():  # the evidence's own file
+    config.update(yaml.safe_load(open(Path(sys.argv[1]) / "config" / "evidence.yaml")))
 control = ControlStep(int(config["N"]), float(config["dt"]),
                       int(config["ilc"]["model_substeps"]),
                       library=str(results / "solvers" / "control_step_rk1.so"))

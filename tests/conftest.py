@@ -9,23 +9,18 @@ import sys
 from pathlib import Path
 
 import pytest
-import yaml
-from snakemake.utils import update_config
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
+from hotstart.study.configfiles import load_config as load_study_config  # noqa: E402
 from hotstart.study.pairs import make_steps, pair_config  # noqa: E402
 
 
 def load_config(*overrides: str) -> dict:
-    """config/config.yaml with override files merged over it, as ``--configfile`` does."""
-    with open(ROOT / "config" / "config.yaml") as fh:
-        config = yaml.safe_load(fh)
-    for name in overrides:
-        with open(ROOT / "config" / name) as fh:
-            update_config(config, yaml.safe_load(fh))
-    return config
+    """The config files as the Snakefile reads them, with override files of config/ merged over
+    them, as ``--configfile`` does."""
+    return load_study_config(ROOT, *(ROOT / "config" / name for name in overrides))
 
 
 @pytest.fixture(scope="session")

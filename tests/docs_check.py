@@ -72,8 +72,20 @@ class Workflow:
         out = subprocess.run([sys.executable, __file__, str(root)], capture_output=True,
                              text=True, timeout=300, check=True)
         data = json.loads(out.stdout.strip().splitlines()[-1])
-        schema = yaml.safe_load((root / "workflow" / "schemas" / "config.schema.yaml").read_text())
-        return cls(root, set(data["rules"]), data["patterns"], schema)
+        return cls(root, set(data["rules"]), data["patterns"], load_schema(root))
+
+
+def load_schema(root: Path) -> dict:
+    """The config schema with the files its ``$ref``s name inlined (the evidence's own schema),
+    their references to the config schema's ``$defs`` made local."""
+    folder = root / "workflow" / "schemas"
+    schema = yaml.safe_load((folder / "config.schema.yaml").read_text())
+    for name, node in schema["properties"].items():
+        ref = node.get("$ref", "")
+        if ref.endswith(".yaml"):
+            text = (folder / ref).read_text().replace('"config.schema.yaml#/', '"#/')
+            schema["properties"][name] = yaml.safe_load(text)
+    return schema
 
 
 def _pattern_regex(pattern: str) -> re.Pattern:

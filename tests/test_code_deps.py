@@ -143,8 +143,8 @@ def test_closure_reaches_control_through_a_parent_import(tmp_path):
 
 
 def predict_code_lists() -> list[tuple[str, ...]]:
-    """The module lists of ``predict_code`` in common.smk, one per branch of methods."""
-    text = (ROOT / "workflow" / "rules" / "common.smk").read_text()
+    """The module lists of ``predict_code`` in studies.smk, one per branch of methods."""
+    text = (ROOT / "workflow" / "rules" / "studies.smk").read_text()
     body = text.split("def predict_code", 1)[1].split("\ndef ", 1)[0]
     return [tuple(re.findall(r'"([\w.]+)"', m)) for m in re.findall(r"library\(([^)]*)\)", body)]
 

@@ -62,5 +62,15 @@ def test_the_evidence_is_an_index_of_short_pages():
     assert linked == {p.name for p in pages}, sorted(linked ^ {p.name for p in pages})
 
 
-def test_readme_is_short():
-    assert len((ROOT / "README.md").read_text().splitlines()) <= 250
+def test_readme_is_short_and_opens_with_the_finding():
+    lines = (ROOT / "README.md").read_text().splitlines()
+    assert len(lines) <= 160
+    first_table = next(i for i, line in enumerate(lines) if line.startswith("| start |"))
+    assert first_table < 30, "the findings table is not on the README's first screen"
+    rows = []
+    for line in lines[first_table:]:
+        if not line.startswith("|"):
+            break
+        rows.append(line)
+    for start in ("direct", "`identified`", "`twin`", "`true_model`", "oracle"):
+        assert any(start in row for row in rows), start

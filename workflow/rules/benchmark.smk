@@ -31,7 +31,7 @@ rule benchmark_ilc:
             script="benchmark_ilc",
         ),
         pair=pair_json,
-        python=PYTHON,  # the interpreter (common.smk): provenance, as the packages are
+        python=PYTHON,  # the interpreter (inputs.smk): provenance, as the packages are
         script=f"{SCRIPTS}/benchmark_ilc.py",
     shell:  # no script preamble: the job's start-up is Python, numpy, casadi and the library
         "{params.python} {params.script:q} --pair {params.pair:q} --control {input.control:q}"

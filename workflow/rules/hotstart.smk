@@ -63,7 +63,7 @@ rule hotstart_ilc:
             script="hotstart_ilc",
         ),
         pair=pair_json,
-        python=PYTHON,  # the interpreter (common.smk): provenance, as the packages are
+        python=PYTHON,  # the interpreter (inputs.smk): provenance, as the packages are
         script=f"{SCRIPTS}/hotstart_ilc.py",
     shell:  # as benchmark_ilc
         "{params.python} {params.script:q} {wildcards.method} --pair {params.pair:q}"

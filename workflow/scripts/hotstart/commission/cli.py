@@ -21,8 +21,8 @@ def _say(line: str) -> None:
 
 def _common(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--configfile", nargs="+", default=[], metavar="FILE",
-                    help="study config files merged over the repository's config/config.yaml, "
-                         "as snakemake --configfile merges them")
+                    help="study config files merged over the repository's config/config.yaml and "
+                         "config/evidence.yaml, as snakemake --configfile merges them")
     ap.add_argument("--solvers", metavar="DIR",
                     help="folder of the compiled solvers (built there on first use); default: "
                          "a cache under $HOTSTART_CACHE or ~/.cache/hotstart")

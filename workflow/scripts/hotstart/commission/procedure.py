@@ -17,7 +17,6 @@ machine of the study commissioned this way runs as the workflow's run of that pa
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import time
 from collections.abc import Callable
@@ -47,6 +46,7 @@ from ..learning.identify import fit_burner_run, fit_prior, fit_structures, fitte
 from ..learning.virtual import machine_entry
 from ..study.baselines import drive_start
 from ..study.config import validate
+from ..study.configfiles import load_config, merged
 from ..study.misfit import MISFIT_WARNING, misfit_sigmas
 from ..study.pairs import make_plant, pair_config, pair_record, plant_structure, run_pair
 from ..study.runfile import dumps
@@ -74,18 +74,6 @@ class SolveFailed(RuntimeError):
     """An optimization step failed after its retry; nothing of the step was written."""
 
 
-def merged(base: dict, update: dict) -> dict:
-    """``update`` merged over ``base`` as Snakemake's ``--configfile`` merges (nested keys merged,
-    lists replaced)."""
-    out = copy.deepcopy(base)
-    for key, value in update.items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = merged(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
 @dataclass
 class Study:
     """The study's settings the procedure runs with (P-hat, N, dt, the ILC and the fit) and its
@@ -100,10 +88,10 @@ class Study:
     @classmethod
     def load(cls, configfiles: tuple[str | Path, ...] = (), solver_dir: str | Path | None = None,
              progress: Callable[[str], None] | None = None) -> Study:
-        """The repository's ``config/config.yaml`` with ``configfiles`` merged over it,
-        validated as the workflow validates it (``InputError`` naming the key)."""
-        with open(ROOT / "config" / "config.yaml") as fh:
-            config = yaml.safe_load(fh)
+        """The repository's config files (``config/config.yaml``, ``config/evidence.yaml``) with
+        ``configfiles`` merged over them, validated as the workflow validates them (``InputError``
+        naming the key)."""
+        config = load_config(ROOT)
         for name in configfiles:
             try:
                 with open(name) as fh:

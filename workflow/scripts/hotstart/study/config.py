@@ -16,8 +16,28 @@ class ConfigError(ValueError):
 
 
 def load_schema(path: str | Path) -> dict:
+    """The schema at ``path`` with the schema files its ``$ref``s name inlined (the evidence's
+    own, ``evidence.schema.yaml``), their references back to it made local."""
+    path = Path(path)
     with open(path) as fh:
-        return yaml.safe_load(fh)
+        schema = yaml.safe_load(fh)
+
+    def inline(node):
+        if isinstance(node, list):
+            return [inline(v) for v in node]
+        if not isinstance(node, dict):
+            return node
+        ref = node.get("$ref", "")
+        if ref.startswith(f"{path.name}#"):
+            return {**node, "$ref": ref.removeprefix(path.name)}
+        if ref.endswith((".yaml", ".json")) and "#" not in ref:
+            with open(path.parent / ref) as fh:
+                other = yaml.safe_load(fh)
+            other.pop("$schema", None)
+            return inline(other)
+        return {k: inline(v) for k, v in node.items()}
+
+    return inline(schema)
 
 
 def validate_schema(config: dict, schema: dict) -> None:
