@@ -32,6 +32,8 @@ include: "workflow/rules/credit.smk"
 include: "workflow/rules/difficulty.smk"
 include: "workflow/rules/reading_common.smk"
 include: "workflow/rules/reading.smk"
+include: "workflow/rules/twin.smk"
+include: "workflow/rules/conditions.smk"
 
 
 rule all:

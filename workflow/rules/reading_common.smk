@@ -1,4 +1,5 @@
-# Helpers of reading.smk (the reading evidence): its roots, methods and inputs.
+# Helpers of reading.smk, twin.smk and conditions.smk (the reading evidence): its roots, methods
+# and inputs.
 
 IDENTIFICATION_ROLLOUTS = [rollout(s) for s in fit_structures(config)]  # every delay tried
 IDENTIFICATION_SENSITIVITIES = [sensitivity(s) for s in fit_structures(config)]
