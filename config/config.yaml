@@ -241,6 +241,7 @@ network:
 # answer, so it is no method of the paper). The study's answer, which uses no learning and no
 # fleet data: "identified", the control step on the machine as the fit of its burner run reads
 # it, and "twin", the ILC started where the ILC on that machine's digital twin ended (its last
-# p, theta_ref and alpha; docs/commissioning.md does it for a machine of one's own).
+# p, theta_ref and alpha; docs/commissioning.md does it for a machine of one's own). The fit's
+# settings are evidence/reading/identification, in config/evidence.yaml.
 hotstart:
   methods: [direct, burner, mean, copy, oracle, identified, twin]
