@@ -31,8 +31,6 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 # Sample values of the wildcards a page may write in a path, to match paths and patterns.
 SAMPLES = {
     "system": ["1", "2"], "s": ["1"], "task": ["01", "11"], "tt": ["01"], "k": ["0"],
@@ -76,16 +74,11 @@ class Workflow:
 
 
 def load_schema(root: Path) -> dict:
-    """The config schema with the files its ``$ref``s name inlined (the evidence's own schema),
-    their references to the config schema's ``$defs`` made local."""
-    folder = root / "workflow" / "schemas"
-    schema = yaml.safe_load((folder / "config.schema.yaml").read_text())
-    for name, node in schema["properties"].items():
-        ref = node.get("$ref", "")
-        if ref.endswith(".yaml"):
-            text = (folder / ref).read_text().replace('"config.schema.yaml#/', '"#/')
-            schema["properties"][name] = yaml.safe_load(text)
-    return schema
+    """The config schema as the library reads it: the evidence's own schema inlined."""
+    sys.path.insert(0, str(root / "workflow" / "scripts"))
+    from hotstart.study.config import load_schema as library_schema
+
+    return library_schema(root / "workflow" / "schemas" / "config.schema.yaml")
 
 
 def _pattern_regex(pattern: str) -> re.Pattern:

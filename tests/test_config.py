@@ -81,3 +81,12 @@ def test_plant_too_stiff_for_its_integration_step(config_copy, mutate, key):
     mutate(config_copy)
     with pytest.raises(ConfigError, match=key):
         validate(config_copy, SCHEMA)
+
+
+def test_the_library_check_reads_the_evidence_schema(config_copy):
+    """The library's own check (the roots' configs, the hotstart command) validates the key
+    `evidence` with workflow/schemas/evidence.schema.yaml and names the offending key."""
+    config_copy["evidence"]["difficulty"]["settings"]["base"] = {"mismatch": {"k_t": -1.0}}
+    key = "evidence/difficulty/settings/base/mismatch/k_t"
+    with pytest.raises(ConfigError, match=f"config key '{key}'"):
+        validate(config_copy, SCHEMA)
