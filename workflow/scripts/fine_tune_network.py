@@ -5,18 +5,15 @@ from hotstart.base.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-import io  # noqa: E402
-import json  # noqa: E402
 import sys  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import torch  # noqa: E402
 
-from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.learning.burner_data import load_burner_runs, real_training_pairs  # noqa: E402
 from hotstart.learning.fine_tune import fine_tune  # noqa: E402
-from hotstart.learning.network import TrainedNetwork  # noqa: E402
+from hotstart.learning.network import TrainedNetwork, write_trained  # noqa: E402
 from hotstart.learning.training import (  # noqa: E402
     converged_flags,
     pair_records,
@@ -35,7 +32,4 @@ net, record = fine_tune(base, real, np.array([s for s, _ in pairs]), params.fine
 print(f"fine-tuned {record['epochs']} of at most {record['max_epochs']} epochs on "
       f"{record['real_pairs']} real pairs", file=sys.stderr)
 record["real_not_converged"] = pair_records(dropped)
-buf = io.BytesIO()
-torch.save(net.state(), buf)
-write_atomic(out.model, buf.getvalue())
-write_atomic(out.metrics, json.dumps(record, indent=1) + "\n")
+write_trained(net, record, out.model, out.metrics)

@@ -5,20 +5,15 @@ from hotstart.base.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-import io  # noqa: E402
-import json  # noqa: E402
 
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import torch  # noqa: E402
 
-from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.learning.burner_data import (  # noqa: E402
     burner_gap,
     load_burner_runs,
     network_datasets,
 )
-from hotstart.learning.network import train_network  # noqa: E402
+from hotstart.learning.network import train_network, write_trained  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 settings = {**params.network, "threads": snakemake.threads}  # noqa: F821
@@ -41,9 +36,4 @@ metrics = {
     "burner_runs": burner_gap(load_burner_runs(dict(zip(params.systems, inp.burner, strict=True))),
                               train["burner"][: counts["simulated_train"]]),
 }
-buf = io.BytesIO()
-torch.save(net.state(), buf)
-write_atomic(out.model, buf.getvalue())
-curves = pd.DataFrame({"epoch": np.arange(1, len(net.curves["train_loss"]) + 1), **net.curves})
-write_atomic(out.curves, curves.to_csv(index=False))
-write_atomic(out.metrics, json.dumps(metrics, indent=1) + "\n")
+write_trained(net, metrics, out.model, out.metrics, out.curves)

@@ -6,16 +6,14 @@ from hotstart.base.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-import io  # noqa: E402
 import json  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import torch  # noqa: E402
 
-from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.learning.burner_data import holdout_split, load_shards, network_datasets  # noqa: E402
 from hotstart.learning.informed import fit_inputs, train_informed  # noqa: E402
+from hotstart.learning.network import write_trained  # noqa: E402
 from hotstart.learning.training import converged_flags, usable_training_pairs  # noqa: E402
 
 inp, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
@@ -53,9 +51,4 @@ holdout["task"] = np.hstack([holdout["task"], z_sim[held]])
 net = train_informed(train, holdout, settings, n=int(params.N))
 metrics = {**counts, "fit_inputs": list(names), "holdout_loss": net.curves["holdout_loss"][-1],
            "train_loss": net.curves["train_loss"][-1], "architecture": net.architecture}
-buf = io.BytesIO()
-torch.save(net.state(), buf)
-write_atomic(out.model, buf.getvalue())
-curves = pd.DataFrame({"epoch": np.arange(1, len(net.curves["train_loss"]) + 1), **net.curves})
-write_atomic(out.curves, curves.to_csv(index=False))
-write_atomic(out.metrics, json.dumps(metrics, indent=1) + "\n")
+write_trained(net, metrics, out.model, out.metrics, out.curves)

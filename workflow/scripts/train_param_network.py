@@ -6,17 +6,13 @@ from hotstart.base.runtime import limit_threads, redirect_log
 redirect_log(snakemake.log[0])  # noqa: F821
 limit_threads(snakemake.threads)  # noqa: F821
 
-import io  # noqa: E402
-import json  # noqa: E402
 
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import torch  # noqa: E402
 
-from hotstart.base.runtime import write_atomic  # noqa: E402
 from hotstart.control.model import ModelParams  # noqa: E402
 from hotstart.learning.burner_data import holdout_split, load_shards  # noqa: E402
 from hotstart.learning.identify import identification_prior  # noqa: E402
+from hotstart.learning.network import write_trained  # noqa: E402
 from hotstart.learning.param_network import (  # noqa: E402
     holdout_errors,
     parameter_values,
@@ -51,9 +47,4 @@ metrics = {"samples": len(values), "train": int(fit.size), "holdout": int(held.s
            "holdout_loss": net.curves["holdout_loss"][-1],
            "train_loss": net.curves["train_loss"][-1], "architecture": net.architecture,
            "parameters": holdout_errors(net, data["burner"][held], values[held])}
-buf = io.BytesIO()
-torch.save(net.state(), buf)
-write_atomic(out.model, buf.getvalue())
-curves = pd.DataFrame({"epoch": np.arange(1, len(net.curves["train_loss"]) + 1), **net.curves})
-write_atomic(out.curves, curves.to_csv(index=False))
-write_atomic(out.metrics, json.dumps(metrics, indent=1) + "\n")
+write_trained(net, metrics, out.model, out.metrics, out.curves)

@@ -5,17 +5,22 @@ machine's parameters as identification reads them from the burner run (``identif
 prior standard deviations from the prior mean), so the trunk sees the burner run's features, the
 task and the fit. Trained as the consistent network is (``network`` settings, the simulated set
 with its held-out tenth, the real pairs at ``real_weight``), on each simulated machine's own fit
-of its burner run and each real machine's. ``network.py``'s training loop builds Fig. 7's
-network itself, so this module has its own, the same loop on this network.
+of its burner run and each real machine's, by ``network.py``'s training loop.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import torch
 from torch import nn
 
-from .network import Scalers, TrainedNetwork, TwoLeggedNet, _tensor, weighted_loss
+from .network import (
+    Scalers,
+    TrainedNetwork,
+    TwoLeggedNet,
+    fit_adam,
+    standardized_blocks,
+    weighted_loss,
+)
 
 
 class InformedNet(TwoLeggedNet):
@@ -50,36 +55,12 @@ def train_informed(train: dict[str, np.ndarray], holdout: dict[str, np.ndarray],
                    n: int) -> InformedNetwork:
     """Train with Adam on ``train`` (keys burner, task with the fit appended, p, theta,
     weight), seeded; ``holdout`` gives the validation loss after every epoch."""
-    torch.manual_seed(int(settings["seed"]))
-    torch.set_num_threads(int(settings["threads"]))
     extra = int(train["task"].shape[1]) - 3
     arch = {"n": n, "extra": extra, **{k: int(settings[k]) for k in (
         "burner_hidden", "burner_features", "trunk_hidden", "bottleneck")}}
-    model = InformedNet(**arch)
     s = Scalers.fit(train["burner"], train["task"], train["p"], train["theta"])
-
-    def blocks(d: dict, weight: np.ndarray) -> list[torch.Tensor]:
-        return [_tensor(s.burner.forward(d["burner"])), _tensor(s.task.forward(d["task"])),
-                _tensor(s.p.forward(d["p"])), _tensor(s.theta.forward(d["theta"])),
-                _tensor(weight)]
-
-    data, held = blocks(train, train["weight"]), blocks(holdout, np.ones(len(holdout["p"])))
-    opt = torch.optim.Adam(model.parameters(), lr=float(settings["learning_rate"]))
-    gen = torch.Generator().manual_seed(int(settings["seed"]))
-    curves: dict[str, list[float]] = {"train_loss": [], "holdout_loss": []}
-    for _ in range(int(settings["epochs"])):
-        model.train()
-        order = torch.randperm(len(data[0]), generator=gen)
-        total = weight = 0.0
-        for idx in torch.split(order, int(settings["batch_size"])):
-            loss = weighted_loss(model, *(b[idx] for b in data))
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            w = float(data[4][idx].sum())
-            total, weight = total + loss.item() * w, weight + w
-        model.eval()
-        with torch.no_grad():
-            curves["train_loss"].append(total / weight)
-            curves["holdout_loss"].append(float(weighted_loss(model, *held)))
+    data = standardized_blocks(s, train, train["weight"])
+    held = standardized_blocks(s, holdout, np.ones(len(holdout["p"])))
+    model, curves = fit_adam(lambda: InformedNet(**arch), data, data[4], held, weighted_loss,
+                             settings)
     return InformedNetwork(model, s, arch, curves)

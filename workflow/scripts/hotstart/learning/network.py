@@ -11,11 +11,18 @@ drown the 4 parameters), weighted per sample.
 
 from __future__ import annotations
 
+import io
+import json
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
+import pandas as pd
 import torch
 from torch import nn
+
+from ..base.runtime import write_atomic
 
 
 class TwoLeggedNet(nn.Module):
@@ -135,44 +142,83 @@ def _tensor(x) -> torch.Tensor:
     return torch.as_tensor(np.asarray(x), dtype=torch.float32)
 
 
+def fit_adam(make_model: Callable[[], nn.Module], blocks: Sequence[torch.Tensor],
+             weight: torch.Tensor, held: Sequence[torch.Tensor], loss: Callable[..., torch.Tensor],
+             settings: dict) -> tuple[nn.Module, dict[str, list[float]]]:
+    """(model, curves): ``make_model()`` trained with Adam in seeded shuffled minibatches.
+
+    ``loss(model, *blocks)`` is a minibatch's loss (rows of ``blocks`` taken together);
+    ``weight`` (one per row) weighs each minibatch in the epoch's train loss; ``loss(model,
+    *held)`` is the held-out loss after every epoch. ``settings``: seed, threads, epochs,
+    batch_size, learning_rate. The model is made after the seed is set, so its initial weights
+    are the seed's.
+    """
+    torch.manual_seed(int(settings["seed"]))
+    torch.set_num_threads(int(settings["threads"]))
+    model = make_model()
+    opt = torch.optim.Adam(model.parameters(), lr=float(settings["learning_rate"]))
+    gen = torch.Generator().manual_seed(int(settings["seed"]))
+    curves: dict[str, list[float]] = {"train_loss": [], "holdout_loss": []}
+    for _ in range(int(settings["epochs"])):
+        model.train()
+        order = torch.randperm(len(weight), generator=gen)
+        total = total_weight = 0.0
+        for idx in torch.split(order, int(settings["batch_size"])):
+            batch_loss = loss(model, *(b[idx] for b in blocks))
+            opt.zero_grad()
+            batch_loss.backward()
+            opt.step()
+            w = float(weight[idx].sum())
+            total, total_weight = total + batch_loss.item() * w, total_weight + w
+        model.eval()
+        with torch.no_grad():
+            curves["train_loss"].append(total / total_weight)
+            curves["holdout_loss"].append(float(loss(model, *held)))
+    return model, curves
+
+
+def standardized_blocks(scalers: Scalers, data: dict[str, np.ndarray],
+                        weight: np.ndarray) -> list[torch.Tensor]:
+    """``weighted_loss``'s tensors of ``data`` (keys burner, task, p, theta) and ``weight``."""
+    return [_tensor(scalers.burner.forward(data["burner"])),
+            _tensor(scalers.task.forward(data["task"])), _tensor(scalers.p.forward(data["p"])),
+            _tensor(scalers.theta.forward(data["theta"])), _tensor(weight)]
+
+
 def train_network(train: dict[str, np.ndarray], holdout: dict[str, np.ndarray], settings: dict,
                   n: int) -> TrainedNetwork:
     """Train with Adam on ``train`` (keys burner, task, p, theta, weight), seeded.
 
     ``holdout`` (same keys but weight) gives the validation loss after every epoch.
     """
-    torch.manual_seed(int(settings["seed"]))
-    torch.set_num_threads(int(settings["threads"]))
     arch = {"n": n, **{k: int(settings[k]) for k in ("burner_hidden", "burner_features",
                                                      "trunk_hidden", "bottleneck")}}
-    model = TwoLeggedNet(**arch)
     scalers = Scalers.fit(train["burner"], train["task"], train["p"], train["theta"])
-    blocks = [_tensor(scalers.burner.forward(train["burner"])),
-              _tensor(scalers.task.forward(train["task"])), _tensor(scalers.p.forward(train["p"])),
-              _tensor(scalers.theta.forward(train["theta"])), _tensor(train["weight"])]
-    held = [_tensor(scalers.burner.forward(holdout["burner"])),
-            _tensor(scalers.task.forward(holdout["task"])),
-            _tensor(scalers.p.forward(holdout["p"])),
-            _tensor(scalers.theta.forward(holdout["theta"])), torch.ones(len(holdout["p"]))]
-    opt = torch.optim.Adam(model.parameters(), lr=float(settings["learning_rate"]))
-    gen = torch.Generator().manual_seed(int(settings["seed"]))
-    batch = int(settings["batch_size"])
-    curves: dict[str, list[float]] = {"train_loss": [], "holdout_loss": []}
-    for _ in range(int(settings["epochs"])):
-        model.train()
-        order = torch.randperm(len(blocks[0]), generator=gen)
-        total, weight = 0.0, 0.0
-        for start in range(0, len(order), batch):
-            idx = order[start: start + batch]
-            loss = weighted_loss(model, *(b[idx] for b in blocks))
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            w = float(blocks[4][idx].sum())
-            total += loss.item() * w
-            weight += w
-        model.eval()
-        with torch.no_grad():
-            curves["train_loss"].append(total / weight)
-            curves["holdout_loss"].append(float(weighted_loss(model, *held)))
+    blocks = standardized_blocks(scalers, train, train["weight"])
+    held = standardized_blocks(scalers, holdout, np.ones(len(holdout["p"])))
+    model, curves = fit_adam(lambda: TwoLeggedNet(**arch), blocks, blocks[4], held,
+                             weighted_loss, settings)
     return TrainedNetwork(model, scalers, arch, curves)
+
+
+class Trained(Protocol):
+    """A trained network as ``write_trained`` takes it (``TrainedNetwork``, ``TrainedParamNet``)."""
+
+    curves: dict[str, list[float]]
+
+    def state(self) -> dict: ...
+
+
+def write_trained(net: Trained, metrics: dict, model: str, metrics_file: str,
+                  curves: str | None = None) -> None:
+    """Write a trained network's state (``torch.save``) to ``model``, ``metrics`` (JSON) to
+    ``metrics_file`` and, given ``curves``, its loss curves (CSV: epoch, then one column per
+    curve), each atomically."""
+    buf = io.BytesIO()
+    torch.save(net.state(), buf)
+    write_atomic(model, buf.getvalue())
+    if curves is not None:
+        table = pd.DataFrame({"epoch": np.arange(1, len(net.curves["train_loss"]) + 1),
+                              **net.curves})
+        write_atomic(curves, table.to_csv(index=False))
+    write_atomic(metrics_file, json.dumps(metrics, indent=1) + "\n")

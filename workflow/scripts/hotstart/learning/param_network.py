@@ -26,7 +26,7 @@ from torch import nn
 from ..control.identification import Prior, with_parameters
 from ..control.model import ModelParams
 from ..control.plant import PlantParams
-from .network import Scaler, _tensor
+from .network import Scaler, _tensor, fit_adam
 from .simulator import draw_machine, draw_task, virtual_plant
 
 
@@ -115,36 +115,18 @@ def train_param_network(burner: np.ndarray, values: np.ndarray, holdout: tuple[n
     """Train on burner runs (n x N) and their machines' parameters (n x k, in ``prior``'s
     order); ``holdout`` (burner runs, parameters) gives the validation loss after every epoch.
     ``settings``: hidden, epochs, batch_size, learning_rate, seed, threads."""
-    torch.manual_seed(int(settings["seed"]))
-    torch.set_num_threads(int(settings["threads"]))
     arch = {"n": int(burner.shape[1]), "hidden": int(settings["hidden"]), "k": len(prior.names)}
-    model = ParamNet(**arch)
     scaler = Scaler.fit(burner, per_column=False)
 
     def blocks(b: np.ndarray, v: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
         return _tensor(scaler.forward(b)), _tensor((v - prior.mean) / prior.std)
 
-    x, y = blocks(burner, values)
-    hx, hy = blocks(*holdout)
-    opt = torch.optim.Adam(model.parameters(), lr=float(settings["learning_rate"]))
-    gen = torch.Generator().manual_seed(int(settings["seed"]))
-    batch = int(settings["batch_size"])
-    curves: dict[str, list[float]] = {"train_loss": [], "holdout_loss": []}
-    for _ in range(int(settings["epochs"])):
-        model.train()
-        order = torch.randperm(len(x), generator=gen)
-        total = 0.0
-        for start in range(0, len(order), batch):
-            idx = order[start: start + batch]
-            loss = ((model(x[idx]) - y[idx]) ** 2).mean()
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            total += loss.item() * len(idx)
-        model.eval()
-        with torch.no_grad():
-            curves["train_loss"].append(total / len(x))
-            curves["holdout_loss"].append(float(((model(hx) - hy) ** 2).mean()))
+    def mse(model: nn.Module, x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
+        return ((model(x) - y) ** 2).mean()
+
+    data = blocks(burner, values)
+    model, curves = fit_adam(lambda: ParamNet(**arch), data, torch.ones(len(data[0])),
+                             blocks(*holdout), mse, settings)
     return TrainedParamNet(model, scaler, prior, int(delay_ticks), arch, curves)
 
 
