@@ -34,6 +34,7 @@ include: "workflow/rules/reading_common.smk"
 include: "workflow/rules/reading.smk"
 include: "workflow/rules/twin.smk"
 include: "workflow/rules/conditions.smk"
+include: "workflow/rules/findings.smk"
 
 
 rule all:

@@ -226,6 +226,10 @@ evidence:
       # identified, true_model, and the network of the simulated set alone, against which the
       # fleet's data (the real pairs weighted, fine-tuned on) is paired
       references: [identified, true_model, burner_sim_only]
+      # The starts of the findings table (rule findings: the README's first table and the
+      # report's opening page), in its order.
+      findings: [direct, burner, burner_consistent, burner_consistent_n10000, param_network,
+                 identified, twin, true_model, oracle]
     # The fleet's data, given a fair chance (evidence_fleet_data): the consistent network at each
     # weight of the real pairs in `real_weights` (relative to a simulated sample; 0 is the network
     # of the simulated set alone, burner_sim_only; network/real_weight is today's network), and

@@ -9,7 +9,7 @@ import json
 import pandas as pd
 import pytest
 
-from conftest import copy_workflow, load_config, snakemake
+from conftest import ROOT, chromium, copy_workflow, load_config, snakemake
 
 pytestmark = pytest.mark.slow  # the study and its whole evidence, end to end
 
@@ -180,3 +180,56 @@ def test_every_figure_of_the_evidence_is_drawn(evidence):
     for name in ("table1_intervals", "precision_curve", "training_fraction", "prior_shift",
                  "fleets_intervals", "difficulty_savings", "reading/gap", "reading/conditions"):
         assert (evidence / f"{name}.png").stat().st_size > 10_000, name
+
+
+def test_the_findings_table(evidence):
+    table = csv(evidence, "findings.csv")
+    gap = csv(evidence, "reading/gap_splits.csv")
+    row = gap[(gap["kind"] == "saving") & (gap["method"] == "identified")
+              & (gap["metric"] == "iterations_saved") & (gap["system"] == "average")].iloc[0]
+    mine = table[table["method"] == "identified"].iloc[0]
+    assert mine["splits_mean"] == pytest.approx(row["mean"], abs=1e-4)
+    assert mine["splits"] == len(EV["split_seeds"])
+    conditions = csv(evidence, "reading/conditions.csv")
+    today = conditions[(conditions["condition"] == "today")
+                       & (conditions["method"] == "identified")].iloc[0]
+    assert mine["fleets_mean"] == pytest.approx(today["fleets_mean"], abs=1e-4)
+    # the paper's two approaches come from Table I over the splits, with the paper's values
+    paper = table.set_index("method").loc[["direct", "burner"], "paper"]
+    assert list(paper) == [21, 44]
+
+
+@pytest.mark.browser
+def test_report_opens_with_the_findings_in_headless_chromium(evidence, tmp_path):
+    """With the evidence built, the report's opening page shows the findings table, the gap
+    figure and the difficulty figure (drawn, not a broken image), each with its caption, before
+    Table I."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support import expected_conditions as ec
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    root = evidence.parents[1]
+    report = tmp_path / "report.html"
+    snakemake(root, "all", "evidence", "--report", str(report), "--configfile",
+              "config/smoke.yaml", timeout=1200)
+    gap = csv(evidence, "reading/gap_splits.csv")
+    row = gap[(gap["kind"] == "saving") & (gap["method"] == "twin")
+              & (gap["metric"] == "iterations_saved") & (gap["system"] == "average")].iloc[0]
+    cell = f"{row['mean']:.0f} [{row['ci_low']:.0f}, {row['ci_high']:.0f}]"
+    captions = [" ".join((ROOT / "workflow" / "report" / name).read_text().split()[:8])
+                for name in ("gap_figure.rst", "difficulty_savings.rst")]
+    with chromium(tmp_path / "chrome") as driver:
+        driver.get(report.as_uri())
+        WebDriverWait(driver, 30).until(ec.presence_of_element_located(
+            (By.XPATH, "//td[text()='Direct: iterations saved']")))
+        opening = " ".join(driver.find_element(By.TAG_NAME, "body").text.split())
+        images = driver.find_elements(By.XPATH, "//img[starts-with(@src, 'data:image/png')]")
+        widths = [driver.execute_script("return arguments[0].naturalWidth", i) for i in images]
+    title = "The finding: ILC iterations saved by each start"
+    assert title in opening, opening[:2000]
+    assert f"alpha included burner run, structure {cell}" in opening, opening[:3000]
+    assert len(widths) == 2 and min(widths) > 0, widths
+    for words in captions:
+        assert words in opening, words
+    assert opening.index(title) < opening.index(captions[0]) < opening.index(
+        "Direct: iterations saved")

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import ROOT, copy_workflow, load_config, snakemake
+from conftest import ROOT, chromium, copy_workflow, load_config, snakemake
 
 RUN_SCHEMA = json.loads((ROOT / "workflow" / "schemas" / "run.schema.json").read_text())
 
@@ -318,9 +318,6 @@ def test_dry_run_of_evidence_plans_every_piece(tmp_path):
 def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
     """The HTML report opens on the study's description with Table I's values and every
     result's caption on the page, and shows Table I itself, not only a file to download."""
-    from selenium import webdriver
-    from selenium.webdriver.chrome.options import Options
-    from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support import expected_conditions as ec
     from selenium.webdriver.support.ui import WebDriverWait
@@ -333,16 +330,7 @@ def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
     expected = f"{cell['value']:.0f}% ({cell['paper']:.0f}%)"
     captions = {path.stem: " ".join(path.read_text().split()[:6])
                 for path in (ROOT / "workflow" / "report").glob("fig*.rst")}
-    options = Options()
-    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                "--disable-background-networking", "--disable-component-update",
-                "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'chrome'}",
-                "--window-size=1400,1000"):
-        options.add_argument(arg)
-    options.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
-    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
-    try:
-        driver.set_page_load_timeout(60)
+    with chromium(tmp_path / "chrome") as driver:
         driver.get(report.as_uri())
         wait = WebDriverWait(driver, 30)
         wait.until(ec.presence_of_element_located(
@@ -355,8 +343,6 @@ def test_report_shows_table1_in_headless_chromium(smoke, tmp_path):
         frame = wait.until(ec.presence_of_element_located((By.TAG_NAME, "iframe")))
         driver.switch_to.frame(frame)
         text = wait.until(ec.presence_of_element_located((By.TAG_NAME, "table"))).text
-    finally:
-        driver.quit()
     assert "Direct: iterations saved" in text and expected in text, text
     assert "Direct: iterations saved" in opening and expected in opening, opening[:2000]
     for name in ("fig3_input_parametrization", "fig5_tasks", "fig6_benchmark_ilc",

@@ -308,3 +308,4 @@ rule evidence:
         unmodelled_outputs(),
         hardness_outputs(),
         READING_OUTPUTS,
+        FINDINGS_OUTPUTS,

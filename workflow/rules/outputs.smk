@@ -43,10 +43,19 @@ READING_OUTPUTS = [  # the reading evidence (reading.smk), also part of `evidenc
     "results/evidence/reading/twin.md",
     *(["results/evidence/reading/repeats.md"] if EVIDENCE["reading"].get("repeats") else []),
     *(
-        ["results/evidence/reading/conditions.md", "results/evidence/reading/conditions.png"]
+        [
+            "results/evidence/reading/conditions.md",
+            "results/evidence/reading/conditions.png",
+        ]
         if (EVIDENCE["reading"].get("conditions") or {}).get("methods")
         else []
     ),
+]
+
+FINDINGS_OUTPUTS = [  # the findings table (findings.smk), part of `evidence` with the conditions
+    f"results/evidence/findings.{ext}"
+    for ext in ("csv", "md", "html", "rst")
+    if (EVIDENCE["reading"].get("conditions") or {}).get("methods")
 ]
 
 
@@ -122,3 +131,5 @@ localrules:
     fig_difficulty,
     evidence_difficulty,
     evidence_rules,
+    findings,
+    evidence_findings,

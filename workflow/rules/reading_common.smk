@@ -1,5 +1,5 @@
-# Helpers of reading.smk, twin.smk and conditions.smk (the reading evidence): its roots, methods
-# and inputs.
+# Helpers of reading.smk, twin.smk, conditions.smk and findings.smk (the reading evidence): its
+# roots, methods and inputs.
 
 IDENTIFICATION_ROLLOUTS = [rollout(s) for s in fit_structures(config)]  # every delay tried
 IDENTIFICATION_SENSITIVITIES = [sensitivity(s) for s in fit_structures(config)]
@@ -629,3 +629,30 @@ def gap_covers(wildcards):
         "Over fleets the machines, the split, the network seed and the simulator seed vary "
         "together; the simulator's priors are the config's in every fleet."
     )
+
+
+# The findings table (findings.smk): a subset of the conditions table's starts, its order.
+FINDINGS_METHODS = list(CONDITIONS.get("findings") or CONDITION_METHODS)
+FINDINGS_COVERS = (
+    "Over the splits only the training tasks vary (the starts that need no split run once per "
+    "pair, so they vary only by which pairs are validation pairs); over the fleets the machines, "
+    "the split, the network seed and the simulator seed vary together; along the levels each "
+    "value is one level's, and the range spans the levels."
+)
+
+
+def findings_inputs(wildcards):
+    """The tables the findings table is read from, and the figures (with their captions) the
+    report's opening page shows: the gap figure, and the difficulty figure once the difficulty's
+    levels are configured."""
+    out = {
+        "summary": "results/evidence/table1_summary.csv",
+        "gap": "results/evidence/reading/gap_splits.csv",
+        "conditions": "results/evidence/reading/conditions.csv",
+        "gap_png": "results/evidence/reading/gap.png",
+        "gap_caption": "workflow/report/gap_figure.rst",
+    }
+    if LEVELS:
+        out["difficulty_png"] = "results/evidence/difficulty_savings.png"
+        out["difficulty_caption"] = "workflow/report/difficulty_savings.rst"
+    return out

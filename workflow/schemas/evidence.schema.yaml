@@ -248,6 +248,11 @@ properties:
             items: {type: string}
             uniqueItems: true
             description: "starts of methods that every start is paired with"
+          findings:
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            description: "the starts of the findings table (rule findings), in its order; default: methods"
       repeats:
         type: object
         additionalProperties: false
