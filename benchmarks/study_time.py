@@ -1,13 +1,16 @@
 """The whole study from an empty results/, repeated on fresh copies, against the speed targets.
 
-Usage: python benchmarks/study_time.py [--repeats 5] [--cores 2] [--all] [--against REV]
+Usage: python benchmarks/study_time.py [--repeats 5] [--cores 2] [--all]
+                                      [--against REV | --without METHOD,...]
 
 Each repeat copies this checkout's tracked files (no results/, no .snakemake/) to a temporary
 folder and times ``snakemake all --cores C`` there; with ``--against REV``, the same for git
 revision REV, the two alternating, and the paired ratios of their wall times. By default it
 builds the targets of the speed issue's measurement: the hot-start methods direct, burner and
 mean (``--all``: every target of ``all``, the copy baseline and the oracle included, which has
-no target). It prints each run's wall time and the figures of ``stage_times.py``, then the
+no target). With ``--without``, this checkout alternates with itself without those hot-start
+methods (``hotstart/methods`` less them): the paired differences are what the methods cost the
+study. It prints each run's wall time and the figures of ``stage_times.py``, then the
 medians over the runs beside their targets. The ILC run's own median tells the machine's state:
 it is pure computation, so when it rises the whole machine is slower, whatever the code.
 """
@@ -15,6 +18,7 @@ it is pure computation, so when it rises the whole machine is slower, whatever t
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import statistics
 import subprocess
@@ -49,13 +53,17 @@ def fresh_copy(dest: Path, rev: str | None = None) -> None:
             shutil.copy2(src, dst)
 
 
-def one_run(cores: int, everything: bool, rev: str | None = None) -> tuple[float, dict]:
-    """Wall seconds of one study from an empty results/, and its stage figures."""
+def one_run(cores: int, everything: bool, rev: str | None = None,
+            methods: list[str] | None = None) -> tuple[float, dict]:
+    """Wall seconds of one study from an empty results/, and its stage figures; ``methods``:
+    the hot-start methods instead of the config's."""
     with tempfile.TemporaryDirectory(prefix="study_time_") as tmp:
         work = Path(tmp)
         fresh_copy(work, rev)
         cmd = ["snakemake", "all", "--cores", str(cores), "--quiet"]
-        if not everything:
+        if methods is not None:
+            cmd += ["--config", f"hotstart={json.dumps({'methods': methods})}"]
+        elif not everything:
             cmd += ["--config", RESTRICTED]
         log = work / "snakemake.log"
         t0 = time.perf_counter()
@@ -77,6 +85,24 @@ def paired_ratios(walls: dict[str, list[float]], against: str) -> str:
             + ", ".join(f"{r:.2f}" for r in ratios) + f" (median {statistics.median(ratios):.2f})")
 
 
+def paired_differences(walls: dict[str, list[float]]) -> str:
+    """The paired wall-time differences (the full study minus the one without the methods) and
+    their median, as one line; ``walls``: the full study's runs, then those without."""
+    full, less = walls.values()
+    diffs = [a - b for a, b in zip(full, less, strict=True)]
+    ratios = [a / b for a, b in zip(full, less, strict=True)]
+    return ("what the methods cost, paired runs: " + ", ".join(f"{d:+.1f} s" for d in diffs)
+            + f" (median {statistics.median(diffs):+.1f} s, ratio {statistics.median(ratios):.2f})")
+
+
+def config_methods() -> list[str]:
+    """The hot-start methods of config/config.yaml."""
+    import yaml
+
+    with (ROOT / "config" / "config.yaml").open() as f:
+        return list(yaml.safe_load(f)["hotstart"]["methods"])
+
+
 def summary(label: str, walls: list[float], runs: list[dict], cores: int,
             everything: bool) -> None:
     """Medians over the runs, beside their targets."""
@@ -95,16 +121,31 @@ def main() -> None:
     ap.add_argument("--all", action="store_true", dest="everything",
                     help="every target of all (copy baseline and oracle included)")
     ap.add_argument("--against", metavar="REV", help="git revision to alternate with")
+    ap.add_argument("--without", metavar="METHOD,...",
+                    help="alternate with this checkout without these hot-start methods")
     args = ap.parse_args()
     if args.repeats < 1 or args.cores < 1:
         ap.error("--repeats and --cores must be at least 1")
-    builds = {"this checkout": None} if args.against is None else {
-        f"revision {args.against}": args.against, "this checkout": None}
+    if args.against is not None and args.without is not None:
+        ap.error("--against and --without are two kinds of comparison: give one")
+    builds: dict[str, tuple[str | None, list[str] | None]] = {"this checkout": (None, None)}
+    if args.against is not None:
+        builds = {f"revision {args.against}": (args.against, None), **builds}
+    if args.without is not None:
+        left_out = [m.strip() for m in args.without.split(",") if m.strip()]
+        methods = config_methods()
+        unknown = sorted(set(left_out) - set(methods))
+        if unknown:
+            ap.error(f"--without: not in hotstart/methods of config/config.yaml: {unknown}")
+        builds = {"this checkout, all methods": (None, methods),
+                  f"this checkout, without {', '.join(left_out)}":
+                  (None, [m for m in methods if m not in left_out])}
     walls: dict[str, list[float]] = {label: [] for label in builds}
     runs: dict[str, list[dict]] = {label: [] for label in builds}
     for i in range(args.repeats):
-        for label, rev in builds.items():
-            wall, figs = one_run(args.cores, args.everything, rev)
+        for label, (rev, methods) in builds.items():
+            wall, figs = one_run(args.cores, args.everything or methods is not None, rev,
+                                 methods)
             walls[label].append(wall)
             runs[label].append(figs)
             brief = ", ".join(f"{name.split(' (')[0]} {value:.2f}"
@@ -115,6 +156,8 @@ def main() -> None:
         summary(label, walls[label], runs[label], args.cores, args.everything)
     if args.against is not None:
         print("\nwall time, " + paired_ratios(walls, args.against))
+    if args.without is not None:
+        print("\nwall time, " + paired_differences(walls))
 
 
 if __name__ == "__main__":

@@ -76,3 +76,26 @@ def test_speedups_move_no_benchmark_verdict(config, libraries):
     print(report)
     assert not changed, f"verdicts moved (system, task, before, after): {changed}; {report}"
     assert worst["p"] < 1e-5 and worst["nu"] < 1e-5 and worst["J"] < 1e-6, report
+
+
+def test_a_drive_step_built_at_O0_solves_to_the_same_bits(config, tmp_path):
+    """The drive steps of the delays other than the prior's are built at -O0 (solver_flags):
+    their solutions must be those of the -O1 build, bit for bit."""
+    from hotstart.control.drive_ocp import DriveControlStep
+    from hotstart.control.plant import PlantParams
+    from hotstart.control.tasks import Task
+
+    machine = copy.deepcopy(config["systems"][0])
+    machine["drive"]["delay_ticks"] = 3  # two inputs per sample: the larger NLP
+    params = PlantParams.from_config(machine)
+    solutions = {}
+    for flags in ("-O1", "-O0"):
+        library = str(tmp_path / f"drive{flags}.so")
+        compile_solver(DriveControlStep, library, int(config["N"]), float(config["dt"]), 2,
+                       flags=flags, delay_ticks=3)
+        step = DriveControlStep(int(config["N"]), float(config["dt"]), 2, library=library,
+                                delay_ticks=3)
+        sols = [step.solve(Task.from_dict(t), params) for t in config["tasks"][::6]]
+        assert all(s.info.success for s in sols)
+        solutions[flags] = np.concatenate([np.r_[s.p, s.theta_ref] for s in sols])
+    assert solutions["-O1"].tobytes() == solutions["-O0"].tobytes()

@@ -31,6 +31,19 @@ def compile_priority(wildcards):
 STAGE_PRIORITY = {"training data": 3, "models": 2, "predictions": 1}
 
 
+def solver_flags(wildcards):
+    """The C compiler's flags for a step's NLP: -O1, and -O0 for the drive-aware step of a delay
+    other than the consistent simulator's prior one. The prior's delay is the one the labels and
+    nearly every fit read; the others serve a few fits and starts, compile in a quarter of the
+    time and solve 2.5 times slower, to the same bits (docs/performance.md)."""
+    prior = int(config["simulator"]["consistent"]["delay_ticks"])
+    if wildcards.step.startswith("drive_control_step_d") and wildcards.step != (
+        f"drive_control_step_d{prior}"
+    ):
+        return "-O0"
+    return "-O1"
+
+
 def drive_solver(delay_ticks):
     """The compiled drive-aware control step of a drive delay (the consistent labels)."""
     return solver(f"drive_control_step_d{int(delay_ticks)}", config["simulator"]["ocp_substeps"])

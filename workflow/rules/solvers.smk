@@ -18,6 +18,7 @@ rule build_solver:
         N=config["N"],
         dt=config["dt"],
         tps=config["simulation"]["ticks_per_sample"],
+        flags=solver_flags,
     script:
         "../scripts/build_solver.py"
 

@@ -19,4 +19,4 @@ if step.startswith("drive_control_step_d"):  # the drive's delay in ticks is in 
 else:
     kind, structure = STEPS[step], {}
 compile_solver(kind, snakemake.output[0], int(params.N), float(params.dt),  # noqa: F821
-               int(snakemake.wildcards.substeps), **structure)  # noqa: F821
+               int(snakemake.wildcards.substeps), flags=params.flags, **structure)  # noqa: F821
