@@ -94,3 +94,11 @@ def test_a_figure_is_inline_in_lines_docutils_takes():
     data = "".join(text[start:text.index('"', start)].split())
     assert base64.b64decode(data) == png
     assert text.rstrip().endswith("How far each start is.")
+
+
+def test_a_value_that_rounds_to_zero_is_written_0():
+    low = conditions()
+    low.loc[(low["condition"] == "cogging") & (low["method"] == "identified"), "fleets_mean"] = -0.4
+    t = findings_table(SUMMARY, GAP, low, ["identified"], ["stribeck", "shaft", "cogging"],
+                       "approximate")
+    assert "| 0 to 69 (23) |" in findings_markdown(t, "95%", "")

@@ -21,7 +21,6 @@ import numpy as np
 import pandas as pd
 
 from ..learning.simulator import method_fidelity
-from .credit import interval_cell
 
 # What each start is and knows: the fleet's training pairs, a simulator, the machine's burner
 # run, the machines' structure (Coulomb friction, play, drive lag and delay).
@@ -133,10 +132,24 @@ def findings_table(summary: pd.DataFrame, gap: pd.DataFrame, conditions: pd.Data
     return table[measured.any(axis=1)].reset_index(drop=True)  # a start not configured: no row
 
 
+def _whole(v: float) -> str:
+    """A percentage in whole points, -0 written 0."""
+    text = f"{v:.0f}"
+    return "0" if text == "-0" else text
+
+
+def interval_cell(mean: float, low: float, high: float) -> str:
+    """'mean [low, high]' in whole points ('mean' alone without an interval, '' without a
+    mean)."""
+    if not np.isfinite(mean):
+        return ""
+    return _whole(mean) + (f" [{_whole(low)}, {_whole(high)}]" if np.isfinite(low) else "")
+
+
 def _range(low: float, high: float) -> str:
     if not np.isfinite(low):
         return ""
-    return f"{low:.0f}" if round(low) == round(high) else f"{low:.0f} to {high:.0f}"
+    return _whole(low) if _whole(low) == _whole(high) else f"{_whole(low)} to {_whole(high)}"
 
 
 def findings_markdown(table: pd.DataFrame, level: str, covers: str) -> str:
@@ -155,8 +168,8 @@ def findings_markdown(table: pd.DataFrame, level: str, covers: str) -> str:
     for _, r in table.iterrows():
         levels = _range(r["levels_low"], r["levels_high"])
         if hardest and np.isfinite(r["hardest_saved"]):
-            levels += f" ({r['hardest_saved']:.0f})"
-        paper = "" if not np.isfinite(r["paper"]) else f"{r['paper']:.0f}"
+            levels += f" ({_whole(r['hardest_saved'])})"
+        paper = "" if not np.isfinite(r["paper"]) else _whole(r["paper"])
         cells = [r["label"], r["knows"],
                  interval_cell(r["splits_mean"], r["splits_low"], r["splits_high"]),
                  interval_cell(r["fleets_mean"], r["fleets_low"], r["fleets_high"]),
