@@ -33,7 +33,7 @@ rule findings:
         mem_mb=500,
         runtime=5,
     params:
-        code=library("study.findings", "study.table1", "base.runtime"),
+        code=library("study.findings", "study.evidence", "study.table1", "base.runtime"),
         methods=FINDINGS_METHODS,
         levels=list(UNMODELLED_LEVELS["chosen"] or []),
         fidelity=FIDELITY,
