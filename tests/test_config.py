@@ -52,6 +52,8 @@ def test_default_and_smoke_configs_are_valid(config):
          "'evidence/reading/conditions/methods/13'"),
         (lambda c: c["evidence"]["reading"]["conditions"].update(references=["copy"]),
          "'evidence/reading/conditions/references/0'"),
+        (lambda c: c["evidence"]["reading"]["conditions"].update(findings=["identified", "twins"]),
+         "'evidence/reading/conditions/findings/1'"),
     ],
 )
 def test_bad_config_names_the_key(config_copy, mutate, key):

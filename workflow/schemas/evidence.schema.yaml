@@ -250,7 +250,9 @@ properties:
             description: "starts of methods that every start is paired with"
           findings:
             type: array
-            items: {type: string}
+            items:
+              type: string
+              pattern: "^(direct|burner|burner_consistent(_sim_only|_finetuned|_w[0-9]+|_n[0-9]+)?|burner_sim_only|param_network|identified|twin|twin_no_alpha|true_model|oracle|oracle_alpha|drive_model)$"
             uniqueItems: true
             description: "the starts of the findings table (rule findings), in its order; default: methods"
       repeats:
